@@ -1,0 +1,41 @@
+"""Root typer application; each concept's commands live in their own module and register here."""
+
+from __future__ import annotations
+
+import importlib
+
+import typer
+
+app = typer.Typer(
+    name="walker-sim",
+    help="Humanoid walking simulation with (enhanced) capture-point control.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+)
+
+# Each module below defines `register(app: typer.Typer) -> None`.
+_COMMAND_MODULES = (
+    "walker_sim.cli.run_cmd",
+    "walker_sim.cli.paper_cmd",
+    "walker_sim.cli.model_cmd",
+    "walker_sim.cli.ik_cmd",
+)
+
+
+def _register_all() -> None:
+    for name in _COMMAND_MODULES:
+        try:
+            module = importlib.import_module(name)
+        except ModuleNotFoundError as exc:
+            if exc.name == name:  # command module not written yet
+                continue
+            raise
+        module.register(app)
+
+
+_register_all()
+
+
+def main() -> None:
+    app()

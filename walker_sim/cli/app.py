@@ -34,6 +34,14 @@ def _register_all() -> None:
         module.register(app)
 
 
+@app.command()
+def version() -> None:
+    """Print the walker_sim version."""
+    from walker_sim import __version__
+
+    typer.echo(__version__)
+
+
 _register_all()
 
 

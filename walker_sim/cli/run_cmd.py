@@ -1,0 +1,169 @@
+"""`walker-sim run`, `check`, `inspect` and `schema`.
+
+Exit codes: 0 every outcome matches its expectation, 1 one does not, 2 bad input, 3 an internal
+error or a diverged simulation.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import traceback
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from walker_sim.errors import InputError, WalkerSimError
+from walker_sim.logs.reader import read_log
+from walker_sim.runner import RunOutcome, Verdict, run_scenario
+from walker_sim.scenario import LoadedScenario, iter_scenario_files, json_schema, load_scenario
+
+EXIT_OK, EXIT_MISMATCH, EXIT_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
+
+DEFAULT_SCENARIO = Path("scenarios/lipm/nominal_ecps.yaml")
+
+
+def _load_all(paths: list[Path]) -> list[LoadedScenario]:
+    """Validate every file before anything runs, so bad input writes no log at all."""
+    files = list(iter_scenario_files(paths))
+    if not files:
+        raise InputError(f"no scenario files found in {', '.join(map(str, paths))}")
+    loaded: list[LoadedScenario] = []
+    errors: list[str] = []
+    for path in files:
+        try:
+            loaded.append(load_scenario(path))
+        except InputError as exc:
+            errors.append(str(exc))
+    if errors:
+        raise InputError("\n".join(errors))
+    names = [item.scenario.name for item in loaded]
+    dupes = sorted({n for n in names if names.count(n) > 1})
+    if dupes:
+        raise InputError(f"scenario names must be unique (their logs share a folder): {dupes}")
+    return loaded
+
+
+def _summary_line(outcome: RunOutcome, verdict: Verdict) -> str:
+    mark = "PASS" if verdict.passed else "FAIL"
+    if outcome.diverged:
+        what = "DIVERGED"
+    elif outcome.fell:
+        when = f" at {outcome.fall_time_s:.3f} s" if outcome.fall_time_s is not None else ""
+        what = f"fell{when} ({outcome.fall_reason})"
+    else:
+        what = "walked"
+        if outcome.captured is not None:
+            what += ", captured" if outcome.captured else ", not captured"
+    parts = [f"{mark} {outcome.name}: {what}"]
+    m = outcome.metrics
+    shown = [
+        ("final_position_error_m", "final pos err {:.3f} m"),
+        ("rms_cp_error_m", "RMS CP err {:.4f} m"),
+        ("max_cp_error_m", "max CP err {:.4f} m"),
+        ("peak_zmp_adjustment_m", "peak ZMP adj {:.4f} m"),
+        ("rms_zmp_adjustment_m", "RMS ZMP adj {:.4f} m"),
+        ("zmp_saturated_time_s", "ZMP saturated {:.3f} s"),
+        ("min_zmp_margin_m", "min ZMP margin {:.4f} m"),
+    ]
+    details = [fmt.format(m[key]) for key, fmt in shown if key in m]
+    if details:
+        parts.append("; ".join(details))
+    if verdict.mismatches:
+        parts.append("expected otherwise: " + "; ".join(verdict.mismatches))
+    return " | ".join(parts)
+
+
+def _execute(paths: list[Path], out: Path | None) -> int:
+    try:
+        loaded = _load_all(paths)
+    except InputError as exc:
+        typer.echo(f"error: {exc}", err=True)
+        return EXIT_INPUT
+    passed = failed = 0
+    internal = False
+    for item in loaded:
+        log_path = out / f"{item.scenario.name}.mcap" if out is not None else None
+        try:
+            outcome, verdict = run_scenario(item, log_path)
+        except InputError as exc:
+            typer.echo(f"error: {item.scenario.name}: {exc}", err=True)
+            return EXIT_INPUT
+        except WalkerSimError as exc:
+            typer.echo(f"ERROR {item.scenario.name}: {type(exc).__name__}: {exc}", err=True)
+            failed += 1
+            internal = True
+            continue
+        except Exception as exc:  # an internal error: say which scenario, keep the traceback
+            traceback.print_exc(file=sys.stderr)
+            typer.echo(f"ERROR {item.scenario.name}: internal error: {exc!r}", err=True)
+            failed += 1
+            internal = True
+            continue
+        line = _summary_line(outcome, verdict)
+        if log_path is not None:
+            line += f" | log {log_path}"
+        typer.echo(line)
+        if outcome.diverged:
+            internal = True
+        if verdict.passed:
+            passed += 1
+        else:
+            failed += 1
+    typer.echo(f"{passed} passed, {failed} failed")
+    if internal:
+        return EXIT_INTERNAL
+    return EXIT_OK if failed == 0 else EXIT_MISMATCH
+
+
+def register(app: typer.Typer) -> None:
+    @app.command()
+    def run(
+        scenarios: Annotated[
+            list[Path] | None, typer.Argument(help="Scenario files or folders.")
+        ] = None,
+        out: Annotated[Path, typer.Option(help="Folder for the MCAP logs.")] = Path("runs"),
+    ) -> None:
+        """Run scenarios, log each to MCAP, and judge each against its expectation."""
+        raise typer.Exit(_execute(scenarios or [DEFAULT_SCENARIO], out))
+
+    @app.command()
+    def check(
+        paths: Annotated[list[Path], typer.Argument(help="Scenario folders or files.")],
+        out: Annotated[
+            Path | None, typer.Option(help="Write logs here (default: no logs).")
+        ] = None,
+    ) -> None:
+        """Run a whole scenario tree and pass or fail on the expectations (for CI)."""
+        raise typer.Exit(_execute(paths, out))
+
+    @app.command()
+    def inspect(log: Annotated[Path, typer.Argument(help="An MCAP log.")]) -> None:
+        """Print a log's channels, message counts, duration and the run's verdict."""
+        try:
+            summary = read_log(log)
+        except InputError as exc:
+            typer.echo(f"error: {exc}", err=True)
+            raise typer.Exit(EXIT_INPUT) from None
+        typer.echo(f"log: {log}")
+        run_meta = summary.run
+        typer.echo(f"scenario: {run_meta.get('scenario_name', '?')} (model {run_meta.get('model')})")
+        typer.echo(f"duration: {summary.duration_s:.3f} s, {summary.message_count} messages")
+        if summary.truncated:
+            typer.echo(f"TRUNCATED: {summary.truncation_reason}; readable up to the last flush")
+        typer.echo("channels:")
+        for channel in sorted(summary.channels.values(), key=lambda c: c.topic):
+            typer.echo(
+                f"  {channel.topic:<28} {channel.schema_name:<32} {channel.count:>8} messages"
+            )
+        verdict = summary.verdict
+        if verdict is None:
+            typer.echo("verdict: none (the run did not finish)")
+        else:
+            typer.echo("verdict: " + json.dumps(verdict, sort_keys=True))
+
+    @app.command()
+    def schema() -> None:
+        """Print the JSON Schema of scenario files."""
+        typer.echo(json.dumps(json_schema(), indent=2, sort_keys=True))

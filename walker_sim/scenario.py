@@ -1,0 +1,472 @@
+"""Scenario files: strict, typed, frozen configuration read from YAML.
+
+A scenario names the model (`lipm` or `walker`), the gait, the capture-point law per axis, the pushes,
+the fall criteria and the expected outcome. Unknown keys are errors; every error names
+``file:line:column``, the key path and what was expected, and suggests the nearest valid key.
+
+Defaults live here, once. The gait and law defaults are those of the paper's LIPM experiment
+(Tian & Zhao, Sec. IV.A); the full-body scenarios set the robot experiment's values (Sec. IV.B).
+"""
+
+from __future__ import annotations
+
+import difflib
+import math
+import types
+import typing
+from collections.abc import Iterator, Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Annotated, Any, Literal, Union
+
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    ValidationError,
+    model_validator,
+)
+from ruamel.yaml import YAML
+from ruamel.yaml.comments import CommentedMap, CommentedSeq
+from ruamel.yaml.error import MarkedYAMLError, YAMLError
+
+from walker_sim.errors import ScenarioError
+
+PositiveFloat = Annotated[float, Field(gt=0.0, allow_inf_nan=False)]
+NonNegativeFloat = Annotated[float, Field(ge=0.0, allow_inf_nan=False)]
+FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
+Vector3 = tuple[FiniteFloat, FiniteFloat, FiniteFloat]
+Vector2 = tuple[FiniteFloat, FiniteFloat]
+
+
+class StrictModel(BaseModel):
+    """Frozen, unknown keys forbidden, no silent type coercion from strings."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True, strict=False, validate_default=True)
+
+
+class GaitConfig(StrictModel):
+    """Footstep plan: N steps forward and a stop (defaults: the paper's LIPM experiment)."""
+
+    steps: Annotated[int, Field(ge=1, le=200)] = 6
+    step_length_m: Annotated[float, Field(ge=-0.6, le=0.6, allow_inf_nan=False)] = 0.3
+    step_width_m: Annotated[float, Field(gt=0.0, le=0.6, allow_inf_nan=False)] = 0.2
+    step_period_s: Annotated[float, Field(gt=0.05, le=10.0, allow_inf_nan=False)] = 0.8
+    double_support_s: Annotated[float, Field(ge=0.0, le=5.0, allow_inf_nan=False)] = 0.0
+    initial_double_support_s: Annotated[float, Field(gt=0.0, le=20.0, allow_inf_nan=False)] = 0.8
+    final_stand_s: Annotated[float, Field(gt=0.0, le=60.0, allow_inf_nan=False)] = 4.0
+    first_support: Literal["right", "left"] = "right"
+    origin_xy_m: Vector2 = (0.0, 0.0)
+    swing_height_m: Annotated[float, Field(gt=0.0, le=0.3, allow_inf_nan=False)] = 0.05
+
+    @model_validator(mode="after")
+    def _double_support_fits(self) -> GaitConfig:
+        if self.double_support_s >= self.step_period_s:
+            raise ValueError(
+                f"double_support_s ({self.double_support_s}) must be shorter than "
+                f"step_period_s ({self.step_period_s})"
+            )
+        return self
+
+
+LawName = Literal["cps", "cpt", "ecps", "ecpt", "open_loop"]
+
+
+class LawConfig(StrictModel):
+    """One axis's capture-point law (eqs. 8, 14, 17 of Tian & Zhao; open loop: p = p_ref)."""
+
+    law: LawName
+    k: Annotated[float, Field(gt=1.0, le=20.0, allow_inf_nan=False)] = 3.0
+    dt_step_fraction: Annotated[float, Field(gt=0.0, le=20.0, allow_inf_nan=False)] | None = None
+    form: Literal["exact", "paper_approx"] = "exact"
+    xi0: Literal["planned", "measured"] = "planned"
+
+    @model_validator(mode="after")
+    def _form_only_for_ecp(self) -> LawConfig:
+        if self.form == "paper_approx" and self.law not in ("ecps", "ecpt"):
+            raise ValueError(
+                f"form 'paper_approx' (eqs. 15/19) exists only for ecps and ecpt, not {self.law!r}"
+            )
+        if self.dt_step_fraction is not None and self.law not in ("cpt", "ecpt"):
+            raise ValueError(
+                f"dt_step_fraction sets the constant dT of cpt/ecpt; {self.law!r} takes its dT "
+                "from the step timing"
+            )
+        return self
+
+
+class ControllerConfig(StrictModel):
+    """The law per axis, as in the paper's robot experiment (open loop in x, CPT/eCPT in y)."""
+
+    sagittal: LawConfig = LawConfig(law="ecps")
+    lateral: LawConfig = LawConfig(law="ecps")
+    zmp_gain: Annotated[float, Field(ge=0.0, le=1000.0, allow_inf_nan=False)] = 1.0
+    """k_f of the position-based ZMP control, eq. (9) (full-body model only)."""
+
+
+class LipmConfig(StrictModel):
+    """The point-mass model of the paper's Sec. IV.A."""
+
+    mass_kg: Annotated[float, Field(gt=0.0, le=1000.0, allow_inf_nan=False)] = 40.0
+    com_height_m: Annotated[float, Field(gt=0.05, le=5.0, allow_inf_nan=False)] = 0.8
+    gravity_m_s2: Annotated[float, Field(gt=0.0, le=100.0, allow_inf_nan=False)] = 9.81
+    foot_length_m: Annotated[float, Field(gt=0.0, le=1.0, allow_inf_nan=False)] = 0.19
+    foot_width_m: Annotated[float, Field(gt=0.0, le=1.0, allow_inf_nan=False)] = 0.14
+    control_period_s: Annotated[float, Field(gt=1e-5, le=0.1, allow_inf_nan=False)] = 0.001
+    zmp_lag_s: NonNegativeFloat = 0.0
+    """First-order lag of the applied ZMP behind the commanded one (0: none)."""
+
+
+class GroundConfig(StrictModel):
+    """Ground contact preset: `rigid`, or `lawn` (soft, damped, higher friction)."""
+
+    kind: Literal["rigid", "lawn"] = "rigid"
+    roughness_m: Annotated[float, Field(ge=0.0, le=0.03, allow_inf_nan=False)] = 0.0
+    """Peak-to-peak height of a seeded uneven height field (0: flat)."""
+
+
+class WalkerConfig(StrictModel):
+    """The full-body Walker in MuJoCo."""
+
+    mjcf: str | None = None
+    """Robot MJCF; relative paths are taken from the scenario file's folder. None: shipped model."""
+    physics_timestep_s: Annotated[float, Field(gt=1e-5, le=0.001, allow_inf_nan=False)] = 0.001
+    control_period_s: Annotated[float, Field(gt=1e-5, le=0.02, allow_inf_nan=False)] = 0.001
+    state_source: Literal["estimate", "ground_truth"] = "estimate"
+    ik_solver: str = "osqp"
+    ground: GroundConfig = GroundConfig()
+
+    @model_validator(mode="after")
+    def _period_ratio(self) -> WalkerConfig:
+        ratio = self.control_period_s / self.physics_timestep_s
+        if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
+            raise ValueError(
+                f"control_period_s ({self.control_period_s}) must be a whole multiple of "
+                f"physics_timestep_s ({self.physics_timestep_s}); the ratio is {ratio:.6g}"
+            )
+        return self
+
+
+class PushStart(StrictModel):
+    """When a push starts: at a time, or at a step (1-based) and a phase of its single support."""
+
+    time_s: NonNegativeFloat | None = None
+    step: Annotated[int, Field(ge=1, le=200)] | None = None
+    phase: Annotated[float, Field(ge=0.0, lt=1.0, allow_inf_nan=False)] | None = None
+
+    @model_validator(mode="after")
+    def _one_way(self) -> PushStart:
+        by_time = self.time_s is not None
+        by_step = self.step is not None or self.phase is not None
+        if by_time == by_step:
+            raise ValueError("give either time_s, or step and phase")
+        if by_step and (self.step is None or self.phase is None):
+            raise ValueError("a push started by step needs both step and phase")
+        return self
+
+
+class PushConfig(StrictModel):
+    """A constant force in the world frame on a body, at a point given in that body's frame."""
+
+    force_n: Vector3
+    duration_s: Annotated[float, Field(gt=0.0, le=60.0, allow_inf_nan=False)]
+    start: PushStart
+    body: str = "pelvis"
+    point_in_body_m: Vector3 = (0.0, 0.0, 0.0)
+
+
+class FallConfig(StrictModel):
+    """What counts as a fall (and, for a finished walk, as arriving)."""
+
+    cp_error_m: PositiveFloat = 0.5
+    """LIPM: |xi - xi_ref| beyond this at any time is a fall."""
+    pelvis_min_height_m: PositiveFloat = 0.45
+    torso_tilt_max_rad: Annotated[float, Field(gt=0.0, le=math.pi, allow_inf_nan=False)] = 0.6
+    final_position_tolerance_m: PositiveFloat = 0.05
+
+
+class MetricBound(StrictModel):
+    min: FiniteFloat | None = None
+    max: FiniteFloat | None = None
+
+
+MetricName = Literal[
+    "max_cp_error_m",
+    "rms_cp_error_m",
+    "final_position_error_m",
+    "peak_zmp_adjustment_m",
+    "rms_zmp_adjustment_m",
+    "zmp_saturated_time_s",
+    "min_zmp_margin_m",
+]
+METRIC_NAMES: tuple[str, ...] = typing.get_args(MetricName)
+
+
+class ExpectConfig(StrictModel):
+    """The outcome the scenario expects; a run passes when its outcome matches."""
+
+    fall: bool
+    captured: bool | None = None
+    metrics: dict[MetricName, MetricBound] = {}
+
+
+LogContent = Literal["joints", "ik", "wrenches", "contacts", "estimator"]
+
+
+class LogConfig(StrictModel):
+    """What a run records to its MCAP log, and how often."""
+
+    rate_hz: Annotated[float, Field(gt=0.0, le=1000.0, allow_inf_nan=False)] = 100.0
+    content: tuple[LogContent, ...] = ()
+
+
+class Scenario(StrictModel):
+    """One runnable scenario."""
+
+    name: Annotated[str, Field(min_length=1, max_length=200, pattern=r"^[A-Za-z0-9_.\-]+$")]
+    description: str = ""
+    model: Literal["lipm", "walker"]
+    seed: Annotated[int, Field(ge=0, le=2**32 - 1)] = 0
+    gait: GaitConfig = GaitConfig()
+    controller: ControllerConfig = ControllerConfig()
+    lipm: LipmConfig = LipmConfig()
+    walker: WalkerConfig = WalkerConfig()
+    pushes: tuple[PushConfig, ...] = ()
+    fall: FallConfig = FallConfig()
+    expect: ExpectConfig
+    log: LogConfig = LogConfig()
+
+    @model_validator(mode="after")
+    def _pushes_in_walk(self) -> Scenario:
+        for push in self.pushes:
+            if push.start.step is not None and push.start.step > self.gait.steps:
+                raise ValueError(
+                    f"a push starts at step {push.start.step} but the gait has "
+                    f"{self.gait.steps} steps"
+                )
+        return self
+
+
+@dataclass(frozen=True)
+class LoadedScenario:
+    """A validated scenario and where it came from."""
+
+    scenario: Scenario
+    path: Path | None
+    text: str
+
+
+# ---------------------------------------------------------------------------------------------
+# Loading with positions
+
+
+def _yaml() -> YAML:
+    yaml = YAML(typ="rt")
+    yaml.allow_duplicate_keys = False
+    return yaml
+
+
+def _to_plain(node: Any, path: tuple[str | int, ...]) -> Any:
+    """Round-trip YAML nodes to plain Python; anything exotic is an error at its key path."""
+    if isinstance(node, Mapping):
+        out: dict[str, Any] = {}
+        for key, value in node.items():
+            if not isinstance(key, str):
+                raise _PlainError(path, f"keys must be strings, got {key!r}")
+            out[key] = _to_plain(value, (*path, key))
+        return out
+    if isinstance(node, Sequence) and not isinstance(node, str):
+        return [_to_plain(item, (*path, i)) for i, item in enumerate(node)]
+    if node is None or isinstance(node, bool):
+        return node
+    if isinstance(node, int):
+        return int(node)
+    if isinstance(node, float):
+        return float(node)
+    if isinstance(node, str):
+        return str(node)
+    raise _PlainError(path, f"unsupported YAML value {node!r} of type {type(node).__name__}")
+
+
+class _PlainError(Exception):
+    def __init__(self, path: tuple[str | int, ...], message: str) -> None:
+        super().__init__(message)
+        self.path = path
+        self.message = message
+
+
+def _position(root: Any, path: Sequence[str | int]) -> tuple[int, int] | None:
+    """1-based (line, column) of the deepest node on `path` that exists in the YAML tree."""
+    node = root
+    best: tuple[int, int] | None = None
+    if hasattr(node, "lc"):
+        best = (node.lc.line + 1, node.lc.col + 1)
+    for part in path:
+        try:
+            if isinstance(node, CommentedMap) and isinstance(part, str) and part in node:
+                line, col = node.lc.key(part)
+                best = (line + 1, col + 1)
+                node = node[part]
+            elif isinstance(node, CommentedSeq) and isinstance(part, int) and part < len(node):
+                line, col = node.lc.item(part)
+                best = (line + 1, col + 1)
+                node = node[part]
+            else:
+                break
+        except (KeyError, IndexError, TypeError, AttributeError):
+            break
+    return best
+
+
+def _model_at(path: Sequence[str | int]) -> type[BaseModel] | None:
+    """The pydantic model class that the mapping at `path` is validated against."""
+    model: type[BaseModel] | None = Scenario
+    annotation: Any = None
+    for part in path:
+        if isinstance(part, int):
+            if annotation is None:
+                return None
+            annotation = _element_type(annotation)
+            model = _as_model(annotation)
+            continue
+        if model is None or part not in model.model_fields:
+            return None
+        annotation = model.model_fields[part].annotation
+        model = _as_model(annotation)
+    return model
+
+
+def _unwrap(annotation: Any) -> list[Any]:
+    origin = typing.get_origin(annotation)
+    if origin is Annotated:
+        return _unwrap(typing.get_args(annotation)[0])
+    if origin in (Union, types.UnionType):
+        out: list[Any] = []
+        for arg in typing.get_args(annotation):
+            out.extend(_unwrap(arg))
+        return out
+    return [annotation]
+
+
+def _as_model(annotation: Any) -> type[BaseModel] | None:
+    for candidate in _unwrap(annotation):
+        if isinstance(candidate, type) and issubclass(candidate, BaseModel):
+            return candidate
+    return None
+
+
+def _element_type(annotation: Any) -> Any:
+    for candidate in _unwrap(annotation):
+        args = typing.get_args(candidate)
+        if typing.get_origin(candidate) in (tuple, list) and args:
+            return args[0]
+    return None
+
+
+def _format_loc(loc: Sequence[str | int]) -> str:
+    out = ""
+    for part in loc:
+        out += f"[{part}]" if isinstance(part, int) else (f".{part}" if out else str(part))
+    return out or "(document)"
+
+
+def _describe(error: Mapping[str, Any], root: Any) -> tuple[tuple[str | int, ...], str]:
+    """Key path and message for one pydantic error, with the nearest valid key for typos."""
+    loc = tuple(p for p in error["loc"] if isinstance(p, str | int))
+    kind = error["type"]
+    if kind == "extra_forbidden":
+        parent = _model_at(loc[:-1])
+        valid = sorted(parent.model_fields) if parent is not None else []
+        key = str(loc[-1])
+        close = difflib.get_close_matches(key, valid, n=1, cutoff=0.5)
+        hint = f"; did you mean {close[0]!r}?" if close else ""
+        return loc, f"unknown key {key!r}{hint} (valid keys: {', '.join(valid)})"
+    if loc and loc[-1] == "[key]" and loc[:-2] == ("expect", "metrics"):
+        key = str(loc[-2])
+        close = difflib.get_close_matches(key, METRIC_NAMES, n=1, cutoff=0.5)
+        hint = f"; did you mean {close[0]!r}?" if close else ""
+        return loc[:-1], f"unknown metric {key!r}{hint} (valid: {', '.join(METRIC_NAMES)})"
+    if kind == "missing":
+        return loc, "required key is missing"
+    message = str(error["msg"])
+    if message.startswith("Value error, "):
+        message = message[len("Value error, ") :]
+    if "input" in error and kind not in ("model_type",) and not isinstance(
+        error["input"], dict | list
+    ):
+        message += f" (got {error['input']!r})"
+    return loc, message
+
+
+def parse_scenario(text: str, source: str, default_name: str | None = None) -> Scenario:
+    """Validate a scenario document; `source` names it in errors (a path or '<string>')."""
+    try:
+        root = _yaml().load(text)
+    except MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        where = f"{source}:{mark.line + 1}:{mark.column + 1}" if mark is not None else source
+        problem = exc.problem or exc.context or "invalid YAML"
+        raise ScenarioError(f"{where}: YAML syntax error: {problem}") from exc
+    except YAMLError as exc:
+        raise ScenarioError(f"{source}: YAML error: {exc}") from exc
+    except RecursionError as exc:
+        raise ScenarioError(f"{source}: YAML document nested too deeply") from exc
+    if not isinstance(root, CommentedMap):
+        raise ScenarioError(
+            f"{source}:1:1: (document): expected a mapping of scenario keys "
+            f"(name, model, gait, controller, pushes, expect, ...), got "
+            f"{type(root).__name__ if root is not None else 'an empty document'}"
+        )
+    try:
+        plain = _to_plain(root, ())
+    except _PlainError as exc:
+        pos = _position(root, exc.path)
+        where = f"{source}:{pos[0]}:{pos[1]}" if pos else source
+        raise ScenarioError(f"{where}: {_format_loc(exc.path)}: {exc.message}") from None
+    except RecursionError as exc:
+        raise ScenarioError(f"{source}: YAML document nested too deeply") from exc
+    if "name" not in plain and default_name is not None:
+        plain["name"] = default_name
+    try:
+        return Scenario.model_validate(plain)
+    except ValidationError as exc:
+        lines = []
+        for error in exc.errors():
+            loc, message = _describe(error, root)
+            pos = _position(root, loc)
+            where = f"{source}:{pos[0]}:{pos[1]}" if pos else source
+            lines.append(f"{where}: {_format_loc(loc)}: {message}")
+        raise ScenarioError("\n".join(lines)) from None
+
+
+def load_scenario(path: Path) -> LoadedScenario:
+    """Read and validate one scenario file; the default name is the file's stem."""
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError as exc:
+        raise ScenarioError(f"{path}: no such scenario file") from exc
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ScenarioError(f"{path}: cannot read scenario file: {exc}") from exc
+    scenario = parse_scenario(text, str(path), default_name=_safe_stem(path))
+    return LoadedScenario(scenario=scenario, path=path, text=text)
+
+
+def _safe_stem(path: Path) -> str:
+    return "".join(c if c.isalnum() or c in "_.-" else "_" for c in path.stem) or "scenario"
+
+
+def iter_scenario_files(paths: Sequence[Path]) -> Iterator[Path]:
+    """Expand folders into their `*.yaml`/`*.yml` files (sorted); files pass through."""
+    for path in paths:
+        if path.is_dir():
+            yield from sorted(p for p in path.rglob("*") if p.suffix in (".yaml", ".yml"))
+        else:
+            yield path
+
+
+def json_schema() -> dict[str, Any]:
+    """The JSON Schema of scenario files, for editors."""
+    schema = Scenario.model_json_schema()
+    schema["$schema"] = "https://json-schema.org/draft/2020-12/schema"
+    schema["title"] = "walker_sim scenario"
+    return schema

@@ -236,15 +236,20 @@ class Scenario(StrictModel):
     expect: ExpectConfig
     log: LogConfig = LogConfig()
 
-    @model_validator(mode="after")
-    def _pushes_in_walk(self) -> Scenario:
-        for push in self.pushes:
-            if push.start.step is not None and push.start.step > self.gait.steps:
-                raise ValueError(
-                    f"a push starts at step {push.start.step} but the gait has "
-                    f"{self.gait.steps} steps"
+
+def _cross_field_errors(scenario: Scenario) -> list[tuple[tuple[str | int, ...], str]]:
+    """Checks across sections, reported at the key that is wrong."""
+    errors: list[tuple[tuple[str | int, ...], str]] = []
+    for i, push in enumerate(scenario.pushes):
+        if push.start.step is not None and push.start.step > scenario.gait.steps:
+            errors.append(
+                (
+                    ("pushes", i, "start", "step"),
+                    f"step {push.start.step} does not exist; the gait has "
+                    f"{scenario.gait.steps} steps",
                 )
-        return self
+            )
+    return errors
 
 
 @dataclass(frozen=True)
@@ -428,15 +433,19 @@ def parse_scenario(text: str, source: str, default_name: str | None = None) -> S
     if "name" not in plain and default_name is not None:
         plain["name"] = default_name
     try:
-        return Scenario.model_validate(plain)
+        scenario = Scenario.model_validate(plain)
     except ValidationError as exc:
-        lines = []
-        for error in exc.errors():
-            loc, message = _describe(error, root)
-            pos = _position(root, loc)
-            where = f"{source}:{pos[0]}:{pos[1]}" if pos else source
-            lines.append(f"{where}: {_format_loc(loc)}: {message}")
-        raise ScenarioError("\n".join(lines)) from None
+        problems = [_describe(error, root) for error in exc.errors()]
+    else:
+        problems = _cross_field_errors(scenario)
+        if not problems:
+            return scenario
+    lines = []
+    for loc, message in problems:
+        pos = _position(root, loc)
+        where = f"{source}:{pos[0]}:{pos[1]}" if pos else source
+        lines.append(f"{where}: {_format_loc(loc)}: {message}")
+    raise ScenarioError("\n".join(lines))
 
 
 def load_scenario(path: Path) -> LoadedScenario:

@@ -65,7 +65,7 @@ def test_out_of_range_value() -> None:
 
 
 def test_yaml_syntax_error_has_position() -> None:
-    assert _error("name: a\nmodel: [lipm\n") .startswith("s.yaml:3:1: YAML syntax error:")
+    assert _error("name: a\nmodel: [lipm\n").startswith("s.yaml:3:1: YAML syntax error:")
 
 
 def test_duplicate_key_is_an_error() -> None:
@@ -152,8 +152,26 @@ _values = st.recursive(
     ),
     max_leaves=12,
 )
-_KEYS = ["name", "model", "gait", "controller", "lipm", "walker", "pushes", "fall", "expect",
-         "log", "seed", "steps", "law", "sagittal", "force_n", "start", "step", "phase"]
+_KEYS = [
+    "name",
+    "model",
+    "gait",
+    "controller",
+    "lipm",
+    "walker",
+    "pushes",
+    "fall",
+    "expect",
+    "log",
+    "seed",
+    "steps",
+    "law",
+    "sagittal",
+    "force_n",
+    "start",
+    "step",
+    "phase",
+]
 
 
 def _base() -> dict:
@@ -161,7 +179,10 @@ def _base() -> dict:
         "name": "fuzz",
         "model": "lipm",
         "gait": {"steps": 3},
-        "controller": {"sagittal": {"law": "cps"}, "lateral": {"law": "ecpt", "dt_step_fraction": 3}},
+        "controller": {
+            "sagittal": {"law": "cps"},
+            "lateral": {"law": "ecpt", "dt_step_fraction": 3},
+        },
         "pushes": [{"force_n": [50, 0, 0], "duration_s": 0.2, "start": {"step": 2, "phase": 0.2}}],
         "expect": {"fall": False},
     }

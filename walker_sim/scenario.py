@@ -396,8 +396,10 @@ def _describe(error: Mapping[str, Any], root: Any) -> tuple[tuple[str | int, ...
     message = str(error["msg"])
     if message.startswith("Value error, "):
         message = message[len("Value error, ") :]
-    if "input" in error and kind not in ("model_type",) and not isinstance(
-        error["input"], dict | list
+    if (
+        "input" in error
+        and kind not in ("model_type",)
+        and not isinstance(error["input"], dict | list)
     ):
         message += f" (got {error['input']!r})"
     return loc, message

@@ -148,7 +148,9 @@ def register(app: typer.Typer) -> None:
             raise typer.Exit(EXIT_INPUT) from None
         typer.echo(f"log: {log}")
         run_meta = summary.run
-        typer.echo(f"scenario: {run_meta.get('scenario_name', '?')} (model {run_meta.get('model')})")
+        typer.echo(
+            f"scenario: {run_meta.get('scenario_name', '?')} (model {run_meta.get('model')})"
+        )
         typer.echo(f"duration: {summary.duration_s:.3f} s, {summary.message_count} messages")
         if summary.truncated:
             typer.echo(f"TRUNCATED: {summary.truncation_reason}; readable up to the last flush")

@@ -1,0 +1,67 @@
+"""Fall detection for the full-body robot: what touched the ground, how low, how tilted."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from walker_sim.robot import names
+from walker_sim.robot.walker import WalkerModel
+
+
+@dataclass(frozen=True)
+class FallCriteria:
+    """A fall: a non-foot body on the ground, the pelvis too low, or the torso too tilted."""
+
+    pelvis_min_height_m: float
+    torso_tilt_max_rad: float
+
+
+@dataclass(frozen=True)
+class Fall:
+    time_s: float
+    reason: str
+
+
+class FallDetector:
+    """Checks the ground-truth MuJoCo state after each physics step."""
+
+    def __init__(self, robot: WalkerModel, criteria: FallCriteria) -> None:
+        model = robot.mj_model
+        self._criteria = criteria
+        self._floor_geom = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, names.FLOOR_GEOM)
+        self._foot_bodies = {foot.body_id for foot in robot.feet}
+        self._pelvis = robot.pelvis_body_id
+        self._torso = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, names.TORSO_BODY)
+        self._geom_body = model.geom_bodyid.copy()
+        self._model = model
+        self._cos_max_tilt = math.cos(criteria.torso_tilt_max_rad)
+
+    def check(self, data: mujoco.MjData, time_s: float) -> Fall | None:
+        for i in range(data.ncon):
+            contact = data.contact[i]
+            g1, g2 = contact.geom1, contact.geom2
+            if self._floor_geom not in (g1, g2):
+                continue
+            other = g2 if g1 == self._floor_geom else g1
+            body = int(self._geom_body[other])
+            if body not in self._foot_bodies:
+                body_name = mujoco.mj_id2name(self._model, mujoco.mjtObj.mjOBJ_BODY, body)
+                return Fall(time_s, f"{body_name} touched the ground")
+        pelvis_z = float(data.xpos[self._pelvis, 2])
+        if pelvis_z < self._criteria.pelvis_min_height_m:
+            return Fall(
+                time_s,
+                f"pelvis at {pelvis_z:.3f} m, below {self._criteria.pelvis_min_height_m:.3f} m",
+            )
+        up_z = float(data.xmat[self._torso, 8])  # world z of the torso's z axis
+        if up_z < self._cos_max_tilt:
+            tilt = math.acos(float(np.clip(up_z, -1.0, 1.0)))
+            return Fall(
+                time_s,
+                f"torso tilted {tilt:.3f} rad, beyond {self._criteria.torso_tilt_max_rad:.3f} rad",
+            )
+        return None

@@ -40,7 +40,7 @@ class FootModel:
 
     names: names.FootNames
     body_id: int  # MuJoCo body
-    geom_id: int  # MuJoCo geom (the sole box)
+    geom_id: int  # MuJoCo geom (the sole box) in the robot-only model; scenes: Scene.foot_geom_ids
     sole_site_id: int  # MuJoCo site
     ft_site_id: int  # MuJoCo site of the force/torque sensor
     sole_frame_id: int  # Pinocchio frame of the sole site
@@ -49,6 +49,8 @@ class FootModel:
     torque_adr: slice  # into MjData.sensordata
     ft_offset_in_sole_m: np.ndarray  # position of the F/T site in the sole frame [m], shape (3,)
     sole_half_size_m: np.ndarray  # half length (x) and half width (y) of the sole rectangle [m]
+    mass_kg: float  # mass of the foot body, below the F/T sensor [kg]
+    com_in_sole_m: np.ndarray  # foot CoM in the sole frame [m], shape (3,)
 
 
 @dataclass(frozen=True, eq=False)
@@ -141,8 +143,9 @@ class WalkerModel:
 
         Returns (f_x, f_y, f_z, tau_x, tau_y, tau_z) [N, N m] in ``out`` (shape (6,)). The F/T
         sensor measures the wrench of the ankle link on the foot about the F/T site; the ground's
-        wrench is its negative (up to the foot's own weight and inertia, about 15 N), moved from the
-        F/T site to the sole centre: tau_sole = tau_ft + r x f, r = F/T site in the sole frame.
+        wrench is its negative (up to the foot's own weight and inertia: ``FootModel.mass_kg`` and
+        ``com_in_sole_m``), moved from the F/T site to the sole centre: tau_sole = tau_ft + r x f,
+        r = F/T site in the sole frame.
         """
         ft = self.feet[foot]
         if out is None:
@@ -371,6 +374,9 @@ def _load_foot(
         torque_adr=_sensor_slice(mj_model, foot.torque_sensor, 3, path),
         ft_offset_in_sole_m=offset,
         sole_half_size_m=mj_model.geom_size[geom_id][0:2].copy(),
+        mass_kg=float(mj_model.body_mass[body_id]),
+        com_in_sole_m=sole_rot.reshape(3, 3).T
+        @ (mj_model.body_ipos[body_id] - mj_model.site_pos[sole_id]),
     )
 
 

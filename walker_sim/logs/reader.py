@@ -74,11 +74,12 @@ def _open(path: Path) -> BinaryIO:
         raise LogFileError(f"{path}: cannot open log: {exc}") from exc
 
 
-def iter_records(path: Path) -> Iterator[mcap_records.McapRecord]:
+def iter_records(path: Path | str) -> Iterator[mcap_records.McapRecord]:
     """Every record of the file in order; stops quietly where the file was cut.
 
     Raises LogFileError when the file is not MCAP at all.
     """
+    path = Path(path)
     with _open(path) as stream:
         head = stream.read(8)
         if head != b"\x89MCAP0\r\n":

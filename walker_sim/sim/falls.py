@@ -29,10 +29,16 @@ class Fall:
 class FallDetector:
     """Checks the ground-truth MuJoCo state after each physics step."""
 
-    def __init__(self, robot: WalkerModel, criteria: FallCriteria) -> None:
-        model = robot.mj_model
+    def __init__(
+        self,
+        robot: WalkerModel,
+        scene_model: mujoco.MjModel,
+        floor_geom_id: int,
+        criteria: FallCriteria,
+    ) -> None:
+        model = scene_model
         self._criteria = criteria
-        self._floor_geom = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, names.FLOOR_GEOM)
+        self._floor_geom = floor_geom_id
         self._foot_bodies = {foot.body_id for foot in robot.feet}
         self._pelvis = robot.pelvis_body_id
         self._torso = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, names.TORSO_BODY)

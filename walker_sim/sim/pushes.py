@@ -55,9 +55,7 @@ class PushApplier:
         self.pushes = pushes
         self._active = [False] * len(pushes)
 
-    def apply(
-        self, model: mujoco.MjModel, data: mujoco.MjData, time_s: float
-    ) -> list[tuple[str, ScheduledPush]]:
+    def apply(self, data: mujoco.MjData, time_s: float) -> list[tuple[str, ScheduledPush]]:
         """Set forces for `time_s`; returns the ("start" | "end", push) transitions of this step."""
         transitions: list[tuple[str, ScheduledPush]] = []
         for i, push in enumerate(self.pushes):

@@ -1,0 +1,529 @@
+"""Running a `model: walker` scenario: MuJoCo physics, the walking controller, pushes, falls, logs."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+from walker_sim.control.estimator import GroundTruth, KinematicEstimator, StateEstimate
+from walker_sim.control.walking import WalkingController, WalkingParams, initial_q_pin
+from walker_sim.core.capture_point import LawSpec
+from walker_sim.core.footsteps import (
+    Foothold,
+    FootstepPlan,
+    GaitParams,
+    default_footholds,
+    plan_from_footholds,
+)
+from walker_sim.core.lipm import lipm_omega_per_s
+from walker_sim.errors import IKError, SimulationDiverged
+from walker_sim.logs.recorder import Recorder, object_schema, seconds_to_ns
+from walker_sim.robot import names
+from walker_sim.robot.walker import WalkerModel, load_walker
+from walker_sim.runner import RunOutcome
+from walker_sim.scenario import LawConfig, LoadedScenario, PushStart, Scenario
+from walker_sim.sim.falls import Fall, FallCriteria, FallDetector
+from walker_sim.sim.ground import ground_preset
+from walker_sim.sim.pushes import PushApplier, ScheduledPush, resolve_body
+from walker_sim.sim.scene import Scene, build_scene
+
+GRAVITY_M_S2 = 9.81
+MONITOR_PERIOD_S = 0.01  # metrics are sampled at 100 Hz, whatever the log rate
+
+
+def law_spec(config: LawConfig) -> LawSpec:
+    return LawSpec(
+        kind=config.law,
+        k=config.k,
+        dt_step_fraction=config.dt_step_fraction,
+        form=config.form,
+        xi0=config.xi0,
+    )
+
+
+def push_start_time_s(start: PushStart, plan: FootstepPlan) -> float:
+    """A push start as a time: given, or step `step` at `phase` of its single support."""
+    if start.time_s is not None:
+        return start.time_s
+    assert start.step is not None and start.phase is not None  # guaranteed by PushStart
+    segment = plan.step_segment(start.step)
+    single_support_s = segment.duration_s - segment.double_support_s
+    return segment.start_time_s + segment.double_support_s + start.phase * single_support_s
+
+
+def _mjcf_path(loaded: LoadedScenario) -> Path | None:
+    mjcf = loaded.scenario.walker.mjcf
+    if mjcf is None:
+        return None
+    path = Path(mjcf)
+    if not path.is_absolute() and loaded.path is not None:
+        path = loaded.path.parent / path
+    return path
+
+
+@dataclass
+class _Monitor:
+    """Metrics accumulated at 100 Hz."""
+
+    samples: int = 0
+    cp_error_sq_sum: float = 0.0
+    cp_error_max: float = 0.0
+    zmp_adj_sq_sum: float = 0.0
+    zmp_adj_max: float = 0.0
+    saturated_ticks: int = 0
+    ticks: int = 0
+    min_margin: float = math.inf
+    events: list[str] = field(default_factory=list)
+
+
+def _polygon_margin_m(polygon: object, x: float, y: float) -> float:
+    """Signed distance from (x, y) to the polygon boundary, positive inside."""
+    vertices = polygon.vertices_xy_m  # type: ignore[attr-defined]
+    best = math.inf
+    n = len(vertices)
+    for i in range(n):
+        ax, ay = vertices[i]
+        bx, by = vertices[(i + 1) % n]
+        ex, ey = bx - ax, by - ay
+        length = math.hypot(ex, ey)
+        # Counter-clockwise vertices: inside is to the left of each edge.
+        d = (ex * (y - ay) - ey * (x - ax)) / length
+        best = min(best, d)
+    return best
+
+
+def build_plan(
+    scenario: Scenario, robot: WalkerModel, qpos0: np.ndarray, omega: float
+) -> FootstepPlan:
+    g = scenario.gait
+    foot_length, foot_width = (2.0 * robot.left_foot.sole_half_size_m).tolist()
+    gait = GaitParams(
+        steps=g.steps,
+        step_length_m=g.step_length_m,
+        step_width_m=g.step_width_m,
+        step_period_s=g.step_period_s,
+        double_support_s=g.double_support_s,
+        initial_double_support_s=g.initial_double_support_s,
+        final_stand_s=g.final_stand_s,
+        first_support=g.first_support,
+        foot_length_m=foot_length,
+        foot_width_m=foot_width,
+        origin_xy_m=g.origin_xy_m,
+    )
+    footholds = list(default_footholds(gait))
+    # The walk starts from where the keyframe puts the feet.
+    data = mujoco.MjData(robot.mj_model)
+    data.qpos[:] = qpos0
+    mujoco.mj_kinematics(robot.mj_model, data)
+    for i in (0, 1):
+        side = footholds[i].side
+        foot = robot.left_foot if side == "left" else robot.right_foot
+        x, y = data.site_xpos[foot.sole_site_id][0:2]
+        footholds[i] = Foothold(side, (float(x), float(y)), footholds[i].yaw_rad)
+    return plan_from_footholds(gait, footholds, omega)
+
+
+def run_walker_scenario(loaded: LoadedScenario, recorder: Recorder | None) -> RunOutcome:
+    scenario = loaded.scenario
+    cfg = scenario.walker
+    mjcf = _mjcf_path(loaded)
+    robot = load_walker(mjcf)
+    ground = ground_preset(cfg.ground.kind, cfg.ground.roughness_m, scenario.seed)
+    scene = build_scene(ground, mjcf, cfg.physics_timestep_s)
+    return WalkerRun(scenario, robot, scene, recorder).run()
+
+
+class WalkerRun:
+    """One full-body run; `run()` returns the outcome."""
+
+    def __init__(
+        self, scenario: Scenario, robot: WalkerModel, scene: Scene, recorder: Recorder | None
+    ) -> None:
+        self.scenario = scenario
+        self.robot = robot
+        self.scene = scene
+        self.recorder = recorder
+        cfg = scenario.walker
+        self.model = scene.mj_model
+        self.data = mujoco.MjData(self.model)
+        key = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_KEY, names.KEYFRAME_WALK_READY)
+        mujoco.mj_resetDataKeyframe(self.model, self.data, key)
+        mujoco.mj_forward(self.model, self.data)
+        qpos0 = self.data.qpos.copy()
+        self.com_height_m = float(self.data.subtree_com[robot.pelvis_body_id][2])
+        self.omega = lipm_omega_per_s(self.com_height_m, GRAVITY_M_S2)
+        self.plan = build_plan(scenario, robot, qpos0, self.omega)
+        self.params = WalkingParams(
+            com_height_m=self.com_height_m,
+            control_period_s=cfg.control_period_s,
+            swing_height_m=scenario.gait.swing_height_m,
+            zmp_gain=scenario.controller.zmp_gain,
+            law_x=law_spec(scenario.controller.sagittal),
+            law_y=law_spec(scenario.controller.lateral),
+            ik_solver=cfg.ik_solver,
+        )
+        self.controller = WalkingController(
+            robot, self.plan, self.params, initial_q_pin(robot, qpos0)
+        )
+        self.estimator = KinematicEstimator(robot, self.omega)
+        anchor = self.controller.anchor_foot_at(self.controller.reference.update(0.0))
+        self.estimator.reset(anchor, self.data.site_xpos[robot.feet[anchor].sole_site_id].copy())
+        self.truth = GroundTruth(robot, self.omega, scene.floor_geom_id, scene.foot_geom_ids)
+        self.falls = FallDetector(
+            robot,
+            self.model,
+            scene.floor_geom_id,
+            FallCriteria(scenario.fall.pelvis_min_height_m, scenario.fall.torso_tilt_max_rad),
+        )
+        pushes = []
+        for i, push in enumerate(scenario.pushes):
+            body_id = resolve_body(self.model, push.body, f"pushes[{i}].body")
+            pushes.append(
+                ScheduledPush(
+                    index=i,
+                    body_name=push.body,
+                    body_id=body_id,
+                    start_time_s=push_start_time_s(push.start, self.plan),
+                    duration_s=push.duration_s,
+                    force_world_n=np.array(push.force_n, dtype=float),
+                    point_in_body_m=np.array(push.point_in_body_m, dtype=float),
+                )
+            )
+        self.pushes = PushApplier(tuple(pushes))
+        self.substeps = round(cfg.control_period_s / cfg.physics_timestep_s)
+        self.control_period_s = cfg.control_period_s
+        self.n_ticks = round(self.plan.duration_s / cfg.control_period_s)
+        self.log_every = max(1, round(1.0 / (scenario.log.rate_hz * cfg.control_period_s)))
+        self.monitor_every = max(1, round(MONITOR_PERIOD_S / cfg.control_period_s))
+        self.use_truth = cfg.state_source == "ground_truth"
+        self._last_anchor = anchor
+        self._last_contact = [True, True]
+        self.monitor = _Monitor()
+        if recorder is not None:
+            self._register_channels(recorder)
+
+    # -- logging --------------------------------------------------------------------------------
+
+    def _register_channels(self, rec: Recorder) -> None:
+        rec.add_channel(
+            "/com",
+            object_schema(
+                [
+                    "ref_x_m",
+                    "ref_y_m",
+                    "command_x_m",
+                    "command_y_m",
+                    "command_z_m",
+                    "est_x_m",
+                    "est_y_m",
+                    "est_z_m",
+                    "true_x_m",
+                    "true_y_m",
+                    "true_z_m",
+                    "est_vx_m_s",
+                    "est_vy_m_s",
+                    "true_vx_m_s",
+                    "true_vy_m_s",
+                ]
+            ),
+        )
+        rec.add_channel(
+            "/cp",
+            object_schema(
+                [
+                    "ref_x_m",
+                    "ref_y_m",
+                    "target_x_m",
+                    "target_y_m",
+                    "est_x_m",
+                    "est_y_m",
+                    "true_x_m",
+                    "true_y_m",
+                ]
+            ),
+        )
+        zmp_fields = dict.fromkeys(
+            [
+                "ref_x_m",
+                "ref_y_m",
+                "desired_x_m",
+                "desired_y_m",
+                "applied_x_m",
+                "applied_y_m",
+                "measured_x_m",
+                "measured_y_m",
+                "true_x_m",
+                "true_y_m",
+                "shift_x_m",
+                "shift_y_m",
+            ],
+            "number",
+        )
+        rec.add_channel("/zmp", object_schema({**zmp_fields, "saturated": "boolean"}))
+        rec.add_channel(
+            "/support",
+            {
+                "type": "object",
+                "properties": {
+                    "segment": {"type": "integer"},
+                    "double_support": {"type": "boolean"},
+                    "swing_foot": {"type": "string"},
+                    "polygon_x_m": {"type": "array", "items": {"type": "number"}},
+                    "polygon_y_m": {"type": "array", "items": {"type": "number"}},
+                    "left_force_z_n": {"type": "number"},
+                    "right_force_z_n": {"type": "number"},
+                },
+            },
+        )
+        rec.add_channel("/pelvis", object_schema(["x_m", "y_m", "z_m", "tilt_rad"]))
+
+    def _log(self, rec: Recorder, t_ns: int, est: StateEstimate, truth: StateEstimate) -> None:
+        c = self.controller
+        s, out = c.sample, c.output
+        rec.log(
+            "/com",
+            t_ns,
+            {
+                "ref_x_m": float(s.com_ref_xy_m[0]),
+                "ref_y_m": float(s.com_ref_xy_m[1]),
+                "command_x_m": float(out.com_command_m[0]),
+                "command_y_m": float(out.com_command_m[1]),
+                "command_z_m": float(out.com_command_m[2]),
+                "est_x_m": float(est.com_m[0]),
+                "est_y_m": float(est.com_m[1]),
+                "est_z_m": float(est.com_m[2]),
+                "true_x_m": float(truth.com_m[0]),
+                "true_y_m": float(truth.com_m[1]),
+                "true_z_m": float(truth.com_m[2]),
+                "est_vx_m_s": float(est.com_vel_m_s[0]),
+                "est_vy_m_s": float(est.com_vel_m_s[1]),
+                "true_vx_m_s": float(truth.com_vel_m_s[0]),
+                "true_vy_m_s": float(truth.com_vel_m_s[1]),
+            },
+        )
+        rec.log(
+            "/cp",
+            t_ns,
+            {
+                "ref_x_m": float(s.cp_ref_xy_m[0]),
+                "ref_y_m": float(s.cp_ref_xy_m[1]),
+                "target_x_m": float(out.cp_target_xy_m[0]),
+                "target_y_m": float(out.cp_target_xy_m[1]),
+                "est_x_m": float(est.cp_xy_m[0]),
+                "est_y_m": float(est.cp_xy_m[1]),
+                "true_x_m": float(truth.cp_xy_m[0]),
+                "true_y_m": float(truth.cp_xy_m[1]),
+            },
+        )
+        rec.log(
+            "/zmp",
+            t_ns,
+            {
+                "ref_x_m": float(s.zmp_ref_xy_m[0]),
+                "ref_y_m": float(s.zmp_ref_xy_m[1]),
+                "desired_x_m": float(out.zmp_desired_xy_m[0]),
+                "desired_y_m": float(out.zmp_desired_xy_m[1]),
+                "applied_x_m": float(out.zmp_applied_xy_m[0]),
+                "applied_y_m": float(out.zmp_applied_xy_m[1]),
+                "measured_x_m": float(est.zmp_xy_m[0]),
+                "measured_y_m": float(est.zmp_xy_m[1]),
+                "true_x_m": float(truth.zmp_xy_m[0]),
+                "true_y_m": float(truth.zmp_xy_m[1]),
+                "saturated": bool(out.saturated),
+                "shift_x_m": float(c.zmp_control.shift_xy_m[0]),
+                "shift_y_m": float(c.zmp_control.shift_xy_m[1]),
+            },
+        )
+        polygon = c.polygon
+        vertices = polygon.vertices_xy_m if polygon is not None else np.zeros((0, 2))
+        rec.log(
+            "/support",
+            t_ns,
+            {
+                "segment": int(s.segment_index),
+                "double_support": bool(s.double_support),
+                "swing_foot": {-1: "none", 0: "left", 1: "right"}[s.swing_foot],
+                "polygon_x_m": [float(v) for v in vertices[:, 0]],
+                "polygon_y_m": [float(v) for v in vertices[:, 1]],
+                "left_force_z_n": float(est.foot_force_z_n[0]),
+                "right_force_z_n": float(est.foot_force_z_n[1]),
+            },
+        )
+        pelvis = self.data.xpos[self.robot.pelvis_body_id]
+        rec.log(
+            "/pelvis",
+            t_ns,
+            {
+                "x_m": float(pelvis[0]),
+                "y_m": float(pelvis[1]),
+                "z_m": float(pelvis[2]),
+                "tilt_rad": float(
+                    math.acos(min(1.0, max(-1.0, self.data.xmat[self.robot.pelvis_body_id, 8])))
+                ),
+            },
+        )
+
+    def _event(
+        self, t_s: float, kind: str, message: str, level: str = "info", **fields: object
+    ) -> None:
+        self.monitor.events.append(f"{t_s:.3f} s {kind}: {message}")
+        if self.recorder is not None:
+            self.recorder.event(seconds_to_ns(t_s), kind, message, level, **fields)
+
+    # -- the loop -------------------------------------------------------------------------------
+
+    def run(self) -> RunOutcome:
+        model, data, robot = self.model, self.data, self.robot
+        controller, estimator = self.controller, self.estimator
+        fall: Fall | None = None
+        ik_error: IKError | None = None
+        mon = self.monitor
+        truth = self.truth.estimate
+        last_segment = -1
+        t_s = 0.0
+        for tick in range(self.n_ticks):
+            t_s = tick * self.control_period_s
+            est = estimator.update(data)
+            if (
+                self.use_truth
+                or tick % self.monitor_every == 0
+                or (self.recorder is not None and tick % self.log_every == 0)
+            ):
+                self.truth.update(model, data)
+            state = truth if self.use_truth else est
+            try:
+                q_target = controller.tick(t_s, state)
+            except IKError as exc:
+                ik_error = exc
+                self._event(t_s, "ik_failure", str(exc), "error")
+                break
+            sample = controller.sample
+            if sample.segment_index != last_segment:
+                segment = self.plan.segments[sample.segment_index]
+                self._event(
+                    t_s,
+                    "segment",
+                    f"{segment.kind} {segment.index} begins",
+                    segment=int(segment.index),
+                )
+                last_segment = sample.segment_index
+            anchor = controller.anchor_foot_at(sample)
+            if anchor != self._last_anchor:
+                estimator.switch_anchor(anchor)
+                self._last_anchor = anchor
+            self._touchdowns(t_s, est)
+            robot.ctrl_from_q_joints(q_target, out=data.ctrl)
+            if tick % self.monitor_every == 0:
+                self._monitor(truth)
+            if self.recorder is not None and tick % self.log_every == 0:
+                if not (np.all(np.isfinite(data.qpos)) and np.all(np.isfinite(est.com_m))):
+                    break
+                self._log(self.recorder, seconds_to_ns(t_s), est, truth)
+            for sub in range(self.substeps):
+                t_phys = t_s + sub * self.model.opt.timestep
+                for what, push in self.pushes.apply(data, t_phys):
+                    self._push_event(t_phys, what, push)
+                mujoco.mj_step(model, data)
+            if not np.all(np.isfinite(data.qpos)):
+                self._event(t_s, "diverged", "non-finite simulator state", "error")
+                raise SimulationDiverged(
+                    f"{self.scenario.name}: non-finite state at t = {t_s:.3f} s"
+                )
+            fall = self.falls.check(data, t_s + self.control_period_s)
+            if fall is not None:
+                self._event(fall.time_s, "fall", fall.reason, "error")
+                break
+        return self._outcome(fall, ik_error, t_s)
+
+    def _touchdowns(self, t_s: float, est: StateEstimate) -> None:
+        for foot in range(2):
+            contact = bool(est.foot_force_z_n[foot] > 30.0)
+            if contact != self._last_contact[foot]:
+                side = "left" if foot == 0 else "right"
+                self._event(
+                    t_s,
+                    "touchdown" if contact else "liftoff",
+                    f"{side} foot",
+                    foot=side,
+                    force_z_n=float(est.foot_force_z_n[foot]),
+                )
+                self._last_contact[foot] = contact
+
+    def _push_event(self, t_s: float, what: str, push: ScheduledPush) -> None:
+        impulse = push.impulse_n_s
+        dv = impulse / self.robot.total_mass_kg
+        self._event(
+            t_s,
+            f"push_{what}",
+            f"push {push.index} on {push.body_name}: {push.force_world_n.tolist()} N for "
+            f"{push.duration_s} s, impulse {np.linalg.norm(impulse):.2f} N s, "
+            f"CoM velocity change {np.linalg.norm(dv):.3f} m/s",
+            force_n=push.force_world_n.tolist(),
+            impulse_n_s=impulse.tolist(),
+            com_velocity_change_m_s=dv.tolist(),
+            body=push.body_name,
+        )
+
+    def _monitor(self, truth: StateEstimate) -> None:
+        mon, c = self.monitor, self.controller
+        s, out = c.sample, c.output
+        cp_err = math.hypot(
+            truth.cp_xy_m[0] - s.cp_ref_xy_m[0], truth.cp_xy_m[1] - s.cp_ref_xy_m[1]
+        )
+        adj = math.hypot(
+            out.zmp_applied_xy_m[0] - s.zmp_ref_xy_m[0], out.zmp_applied_xy_m[1] - s.zmp_ref_xy_m[1]
+        )
+        mon.samples += 1
+        mon.cp_error_sq_sum += cp_err * cp_err
+        mon.cp_error_max = max(mon.cp_error_max, cp_err)
+        mon.zmp_adj_sq_sum += adj * adj
+        mon.zmp_adj_max = max(mon.zmp_adj_max, adj)
+        mon.ticks += 1
+        if out.saturated:
+            mon.saturated_ticks += 1
+        if c.polygon is not None:
+            mon.min_margin = min(
+                mon.min_margin,
+                _polygon_margin_m(c.polygon, out.zmp_desired_xy_m[0], out.zmp_desired_xy_m[1]),
+            )
+
+    def _outcome(self, fall: Fall | None, ik_error: IKError | None, t_s: float) -> RunOutcome:
+        mon = self.monitor
+        n = max(mon.samples, 1)
+        pelvis = self.data.xpos[self.robot.pelvis_body_id]
+        stop_x, stop_y = self.plan.final_rest_xy_m
+        final_error = math.hypot(float(pelvis[0]) - stop_x, float(pelvis[1]) - stop_y)
+        metrics = {
+            "max_cp_error_m": mon.cp_error_max,
+            "rms_cp_error_m": math.sqrt(mon.cp_error_sq_sum / n),
+            "peak_zmp_adjustment_m": mon.zmp_adj_max,
+            "rms_zmp_adjustment_m": math.sqrt(mon.zmp_adj_sq_sum / n),
+            "zmp_saturated_time_s": mon.saturated_ticks * MONITOR_PERIOD_S,
+            "min_zmp_margin_m": mon.min_margin if math.isfinite(mon.min_margin) else 0.0,
+        }
+        fell = fall is not None or ik_error is not None
+        reason = (
+            fall.reason if fall is not None else (f"IK failure: {ik_error}" if ik_error else "")
+        )
+        if not fell:
+            metrics["final_position_error_m"] = final_error
+            if final_error > self.scenario.fall.final_position_tolerance_m:
+                fell = True
+                reason = (
+                    f"walk ended {final_error:.3f} m from the planned stop point "
+                    f"(tolerance {self.scenario.fall.final_position_tolerance_m} m)"
+                )
+        return RunOutcome(
+            name=self.scenario.name,
+            model="walker",
+            fell=fell,
+            fall_time_s=(fall.time_s if fall is not None else (t_s if fell else None)),
+            fall_reason=reason,
+            captured=None,
+            metrics=metrics,
+            events=tuple(mon.events),
+        )

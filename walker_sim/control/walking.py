@@ -1,0 +1,226 @@
+"""The walking controller of the full-body robot, one call per control tick (Fig. 8 of the paper).
+
+state estimate → gait reference → CP law (outer loop) → projection onto the support polygon →
+position-based ZMP control, eq. (9) (inner loop) → whole-body IK → joint position targets.
+
+The IK runs in reference-integration mode: it integrates from its own previous output, so it is a
+smooth kinematic reference generator that position servos can track; the balance feedback enters
+upstream, as the CoM target shift of eq. (9) driven by the CP law's desired ZMP.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+from numpy.typing import NDArray
+
+from walker_sim.control.estimator import StateEstimate
+from walker_sim.control.gait_reference import GaitReference, GaitSample
+from walker_sim.control.zmp_control import ZmpController
+from walker_sim.core.capture_point import LawSpec, desired_zmp, law_step_time_s
+from walker_sim.core.footsteps import FootstepPlan
+from walker_sim.core.zmp import SupportPolygon, foot_rectangle_xy_m
+from walker_sim.ik.com_task import ComTask
+from walker_sim.ik.frame_task import FrameTask
+from walker_sim.ik.limits import ConfigurationLimit, VelocityLimit
+from walker_sim.ik.orientation_task import OrientationTask
+from walker_sim.ik.posture_task import PostureTask
+from walker_sim.ik.wbik import IntegrationMode, WholeBodyIK
+from walker_sim.robot.walker import FREE_NQ, WalkerModel
+
+
+@dataclass(frozen=True)
+class WalkingParams:
+    """Settings of the walking controller (units in the names)."""
+
+    com_height_m: float
+    control_period_s: float
+    swing_height_m: float
+    zmp_gain: float
+    law_x: LawSpec
+    law_y: LawSpec
+    ik_solver: str = "osqp"
+    com_cost: float = 100.0
+    foot_cost: float = 1000.0
+    pelvis_cost: float = 10.0
+    posture_cost: float = 1e-2
+
+
+def _yaw_rotation(yaw_rad: float) -> NDArray[np.float64]:
+    c, s = math.cos(yaw_rad), math.sin(yaw_rad)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+@dataclass
+class ControlOutput:
+    """What the controller decided this tick (for logs and metrics); updated in place."""
+
+    zmp_desired_xy_m: NDArray[np.float64]
+    zmp_applied_xy_m: NDArray[np.float64]
+    cp_target_xy_m: NDArray[np.float64]
+    com_command_m: NDArray[np.float64]
+    saturated: bool = False
+    zmp_margin_m: float = 0.0
+
+
+class WalkingController:
+    """Per-tick walking control for the Walker."""
+
+    def __init__(
+        self,
+        robot: WalkerModel,
+        plan: FootstepPlan,
+        params: WalkingParams,
+        q_initial_pin: NDArray[np.float64],
+    ) -> None:
+        self.robot = robot
+        self.plan = plan
+        self.params = params
+        self.omega = plan.omega_per_s
+        self.reference = GaitReference(plan, params.swing_height_m)
+        self.zmp_control = ZmpController(
+            params.zmp_gain, robot.total_mass_kg, params.com_height_m, params.control_period_s
+        )
+        model = robot.pin_model
+        self.com_task = ComTask(cost=params.com_cost)
+        self.pelvis_task = OrientationTask(model, robot.pelvis_frame_id, cost=params.pelvis_cost)
+        self.foot_tasks = [
+            FrameTask(model, foot.sole_frame_id, params.foot_cost, params.foot_cost)
+            for foot in robot.feet
+        ]
+        self.posture_task = PostureTask(model, cost=params.posture_cost)
+        self.posture_task.set_target(q_initial_pin)
+        self.ik = WholeBodyIK(
+            model,
+            [self.com_task, self.pelvis_task, *self.foot_tasks, self.posture_task],
+            [ConfigurationLimit(model), VelocityLimit(model)],
+            dt=params.control_period_s,
+            mode=IntegrationMode.REFERENCE,
+            solver=params.ik_solver,
+            q0=q_initial_pin,
+        )
+        self.pelvis_task.set_target(np.eye(3))
+        self._foot_size = [2.0 * foot.sole_half_size_m for foot in robot.feet]
+        self._polygon_key: tuple[int, int] = (-1, -1)
+        self.polygon: SupportPolygon | None = None
+        self._law_step_key: tuple[int, int] = (-1, -1)
+        self._cp_step_start = (0.0, 0.0)
+        self.output = ControlOutput(np.zeros(2), np.zeros(2), np.zeros(2), np.zeros(3))
+        self._com_target = np.zeros(3)
+        self._com_velocity = np.zeros(3)
+        self._foot_position = np.zeros(3)
+        self._foot_velocity = np.zeros(6)
+        self._foot_rotation = [np.eye(3), np.eye(3)]
+        self._zero6 = np.zeros(6)
+        self.q_joints_target = np.zeros(robot.n_joints)
+
+    @property
+    def sample(self) -> GaitSample:
+        return self.reference.sample
+
+    def anchor_foot_at(self, sample: GaitSample) -> int:
+        """The foot the estimator should stand on: the stance foot, or the first support."""
+        segment = self.plan.segments[sample.segment_index]
+        footholds = self.plan.footholds
+        if segment.kind == "initial_stand":
+            return 0 if footholds[1].side == "left" else 1
+        if segment.kind == "final_stand":
+            return 0 if footholds[-2].side == "left" else 1
+        return 0 if footholds[segment.index].side == "left" else 1
+
+    def _support_polygon(self, sample: GaitSample, est: StateEstimate) -> SupportPolygon:
+        """Polygon of the feet in contact, from their measured poses when the phase began."""
+        key = (sample.segment_index, sample.support_phase_index)
+        if key != self._polygon_key or self.polygon is None:
+            rectangles = []
+            for foot in range(2):
+                if foot == sample.swing_foot:
+                    continue
+                hold = self.plan.footholds[sample.foot_foothold[foot]]
+                length, width = self._foot_size[foot]
+                rectangles.append(
+                    foot_rectangle_xy_m(est.sole_position_m[foot, 0:2], length, width, hold.yaw_rad)
+                )
+            self.polygon = SupportPolygon.from_vertices(np.vstack(rectangles))
+            self._polygon_key = key
+        return self.polygon
+
+    def tick(self, time_s: float, est: StateEstimate) -> NDArray[np.float64]:
+        """Joint position targets [rad] (q_joints order) for this tick; a live buffer."""
+        params, out = self.params, self.output
+        sample = self.reference.update(time_s)
+        segment = self.plan.segments[sample.segment_index]
+        tau = sample.time_in_segment_s
+
+        # Outer loop: the CP law's desired ZMP, then the projection onto the support polygon.
+        t_law, _ = law_step_time_s(segment, tau)
+        law_key = (sample.segment_index, int(round((tau - t_law) / params.control_period_s)))
+        if law_key != self._law_step_key:
+            self._cp_step_start = (float(est.cp_xy_m[0]), float(est.cp_xy_m[1]))
+            self._law_step_key = law_key
+        law = desired_zmp(
+            segment,
+            tau,
+            (float(est.cp_xy_m[0]), float(est.cp_xy_m[1])),
+            params.law_x,
+            params.law_y,
+            self.omega,
+            self.plan.gait.step_period_s,
+            self._cp_step_start,
+        )
+        polygon = self._support_polygon(sample, est)
+        px, py = law.zmp_desired_xy_m
+        ax, ay = polygon.project_point(px, py)
+        out.zmp_desired_xy_m[0], out.zmp_desired_xy_m[1] = px, py
+        out.zmp_applied_xy_m[0], out.zmp_applied_xy_m[1] = ax, ay
+        out.cp_target_xy_m[0], out.cp_target_xy_m[1] = law.cp_target_xy_m
+        out.saturated = (ax - px) ** 2 + (ay - py) ** 2 > 1e-18
+
+        # Inner loop, eq. (9): the measured-to-desired ZMP error shifts the CoM reference.
+        if est.zmp_valid:
+            shift = self.zmp_control.update(est.zmp_xy_m, out.zmp_applied_xy_m, est.total_force_z_n)
+        else:
+            shift = self.zmp_control.shift_xy_m
+        com, vel = self._com_target, self._com_velocity
+        com[0:2] = sample.com_ref_xy_m + shift
+        com[2] = params.com_height_m
+        vel[0:2] = sample.com_vel_ref_xy_m_s + self.zmp_control.shift_vel_xy_m_s
+        vel[2] = 0.0
+        out.com_command_m[:] = com
+        self.com_task.set_target(com, vel)
+
+        # Feet: the stance foot (or both) held on its foothold, the swing foot on its trajectory.
+        for foot in range(2):
+            task = self.foot_tasks[foot]
+            if foot == sample.swing_foot:
+                rotation = self._foot_rotation[foot]
+                rotation[:] = _yaw_rotation(sample.swing_yaw_rad)
+                self._foot_velocity[0:3] = sample.swing_velocity_m_s
+                self._foot_velocity[3:5] = 0.0
+                self._foot_velocity[5] = sample.swing_yaw_rate_rad_s
+                task.set_target_pose(sample.swing_position_m, rotation, self._foot_velocity)
+            else:
+                hold = self.plan.footholds[sample.foot_foothold[foot]]
+                self._foot_position[0:2] = hold.position_xy_m
+                self._foot_position[2] = self.reference.ground_z_m
+                rotation = self._foot_rotation[foot]
+                rotation[:] = _yaw_rotation(hold.yaw_rad)
+                task.set_target_pose(self._foot_position, rotation, self._zero6)
+
+        q = self.ik.step(time_s=time_s)
+        self.q_joints_target[:] = q[FREE_NQ:]
+        return self.q_joints_target
+
+    def ik_com_position_m(self) -> NDArray[np.float64]:
+        return self.ik.configuration.com_position_in_world
+
+
+def initial_q_pin(robot: WalkerModel, qpos_mj: NDArray[np.float64]) -> NDArray[np.float64]:
+    from walker_sim.robot.walker import q_pin_from_mj
+
+    q = q_pin_from_mj(qpos_mj)
+    pin.normalize(robot.pin_model, q)
+    return q

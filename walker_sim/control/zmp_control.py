@@ -1,0 +1,59 @@
+"""Position-based ZMP control, eq. (9) of Tian & Zhao: the inner loop of Fig. 8.
+
+ẍ_d = k_f F_z / z_c (p − p_d): the error between the measured ZMP p and the desired ZMP p_d
+accelerates a shift of the CoM reference; the shift and its rate are integrated. With
+k_f = `gain` / m the law reads ẍ_d = gain · (F_z / (m z_c)) · (p − p_d), so `gain` = 1 gives
+ẍ_d ≈ ω² (p − p_d) when the robot carries its weight. The sign: a measured ZMP behind the desired
+one needs the CoM to accelerate backwards, which a position-controlled robot turns into more ankle
+torque and so a ZMP further forward.
+
+On its own this loop is unstable (the LIPM's ZMP-to-CoM map has an unstable pole); closed with the
+CP law of the outer loop it is stable, since p_d then moves with the CP error (WALKING_NOTES).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+
+class ZmpController:
+    """Integrates the CoM-reference shift of eq. (9), per horizontal axis."""
+
+    def __init__(
+        self,
+        gain: float,
+        mass_kg: float,
+        com_height_m: float,
+        period_s: float,
+        max_shift_m: float = 0.1,
+    ) -> None:
+        self.gain = gain
+        self._k = gain / (mass_kg * com_height_m)
+        self._dt = period_s
+        self._max_shift_m = max_shift_m
+        self.shift_xy_m = np.zeros(2)
+        self.shift_vel_xy_m_s = np.zeros(2)
+        self.shift_acc_xy_m_s2 = np.zeros(2)
+
+    def reset(self) -> None:
+        self.shift_xy_m[:] = 0.0
+        self.shift_vel_xy_m_s[:] = 0.0
+        self.shift_acc_xy_m_s2[:] = 0.0
+
+    def update(
+        self,
+        zmp_measured_xy_m: NDArray[np.float64],
+        zmp_desired_xy_m: NDArray[np.float64],
+        force_z_n: float,
+    ) -> NDArray[np.float64]:
+        """One control period; returns the CoM-reference shift [m] (world x, y)."""
+        k = self._k * force_z_n
+        acc = self.shift_acc_xy_m_s2
+        np.subtract(zmp_measured_xy_m, zmp_desired_xy_m, out=acc)
+        acc *= k
+        # Semi-implicit Euler: velocity first, then position with the new velocity.
+        self.shift_vel_xy_m_s += acc * self._dt
+        self.shift_xy_m += self.shift_vel_xy_m_s * self._dt
+        np.clip(self.shift_xy_m, -self._max_shift_m, self._max_shift_m, out=self.shift_xy_m)
+        return self.shift_xy_m

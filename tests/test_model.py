@@ -140,6 +140,18 @@ def test_joint_names_and_limits_agree(walker: WalkerModel) -> None:
         assert pm.idx_qs[pm.getJointId(name)] == m.jnt_qposadr[joint.id]
 
 
+def test_drive_parameters_agree(walker: WalkerModel) -> None:
+    pm, m = walker.pin_model, walker.mj_model
+    dofs = walker.joint_dof_adr
+    np.testing.assert_array_equal(pm.armature[6:], m.dof_armature[dofs])
+    np.testing.assert_array_equal(pm.damping[6:], m.dof_damping[dofs])
+    # Pinocchio's effort limit (from actuatorfrcrange) is the position actuator's force range
+    joint_ids = [m.joint(n).id for n in walker.actuated_joint_names]
+    np.testing.assert_array_equal(pm.effortLimit[6:], m.jnt_actfrcrange[joint_ids, 1])
+    forcerange = m.actuator_forcerange[walker.qpos_from_ctrl_index]
+    np.testing.assert_array_equal(forcerange, m.jnt_actfrcrange[joint_ids])
+
+
 def test_ctrl_map_follows_actuator_order_not_joint_order(tmp_path: Path) -> None:
     text = default_mjcf_path().read_text()
     start, end = text.index("<actuator>") + len("<actuator>"), text.index("</actuator>")

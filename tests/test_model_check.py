@@ -2,10 +2,15 @@
 
 from __future__ import annotations
 
+import os
 import re
+import subprocess
+import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
+from matplotlib import image as mpimg
 from typer.testing import CliRunner
 
 from walker_sim.cli.app import app
@@ -134,3 +139,26 @@ def test_missing_file() -> None:
     result = runner.invoke(app, ["model", "check", "/nonexistent/walker.xml"])
     assert result.exit_code == 2
     assert "error: model file not found: /nonexistent/walker.xml" in result.output
+
+
+def test_cli_render_writes_a_png_headless(tmp_path: Path) -> None:
+    """Run in a fresh process without MUJOCO_GL: the command must choose EGL itself."""
+    out = tmp_path / "walk_ready.png"
+    env = {k: v for k, v in os.environ.items() if k not in ("MUJOCO_GL", "DISPLAY")}
+    cmd = [sys.executable, "-c", "from walker_sim.cli import main; main()"]
+    args = ["model", "render", "--keyframe", "walk_ready", "--out", str(out)]
+    args += ["--width", "320", "--height", "240"]
+    result = subprocess.run(cmd + args, env=env, capture_output=True, text=True, timeout=120)
+    assert result.returncode == 0, result.stderr
+    assert f"wrote {out} (320x240, keyframe 'walk_ready')" in result.stdout
+    image = mpimg.imread(out)
+    assert image.shape[:2] == (240, 320)
+    assert np.ptp(image[..., :3]) > 0.3  # a picture, not a blank frame
+
+
+def test_cli_render_unknown_keyframe(tmp_path: Path) -> None:
+    result = runner.invoke(app, ["model", "render", "--keyframe", "crouch", "--out", "x.png"])
+    assert result.exit_code == 2
+    assert (
+        "error: no keyframe 'crouch' in the model (keyframes: stand, walk_ready)" in result.output
+    )

@@ -20,39 +20,39 @@
       <geom contype="1" conaffinity="0" condim="3" friction="1.0 0.02 0.001" rgba="0.75 0.75 0.78 1"/>
       <site group="3" rgba="1 0.2 0.2 1" size="0.01"/>
       <default class="hip_yaw">
-        <joint axis="0 0 1" armature="0.05" damping="1.0"/>
+        <joint axis="0 0 1" armature="0.05" damping="1.0" actuatorfrcrange="-120 120"/>
         <position kp="3000" kv="100" forcerange="-120 120" inheritrange="1"/>
       </default>
       <default class="hip_roll">
-        <joint axis="1 0 0" armature="0.1" damping="1.0"/>
+        <joint axis="1 0 0" armature="0.1" damping="1.0" actuatorfrcrange="-200 200"/>
         <position kp="3000" kv="100" forcerange="-200 200" inheritrange="1"/>
       </default>
       <default class="hip_pitch">
-        <joint axis="0 1 0" armature="0.1" damping="1.0"/>
+        <joint axis="0 1 0" armature="0.1" damping="1.0" actuatorfrcrange="-250 250"/>
         <position kp="3000" kv="100" forcerange="-250 250" inheritrange="1"/>
       </default>
       <default class="knee">
-        <joint axis="0 1 0" armature="0.1" damping="1.0"/>
+        <joint axis="0 1 0" armature="0.1" damping="1.0" actuatorfrcrange="-300 300"/>
         <position kp="4000" kv="150" forcerange="-300 300" inheritrange="1"/>
       </default>
       <default class="ankle_pitch">
-        <joint axis="0 1 0" armature="0.05" damping="0.5"/>
+        <joint axis="0 1 0" armature="0.05" damping="0.5" actuatorfrcrange="-150 150"/>
         <position kp="2000" kv="60" forcerange="-150 150" inheritrange="1"/>
       </default>
       <default class="ankle_roll">
-        <joint axis="1 0 0" armature="0.05" damping="0.5"/>
+        <joint axis="1 0 0" armature="0.05" damping="0.5" actuatorfrcrange="-100 100"/>
         <position kp="2000" kv="60" forcerange="-100 100" inheritrange="1"/>
       </default>
       <default class="shoulder_pitch">
-        <joint axis="0 1 0" armature="0.02" damping="0.5"/>
+        <joint axis="0 1 0" armature="0.02" damping="0.5" actuatorfrcrange="-60 60"/>
         <position kp="500" kv="20" forcerange="-60 60" inheritrange="1"/>
       </default>
       <default class="shoulder_roll">
-        <joint axis="1 0 0" armature="0.02" damping="0.5"/>
+        <joint axis="1 0 0" armature="0.02" damping="0.5" actuatorfrcrange="-60 60"/>
         <position kp="500" kv="20" forcerange="-60 60" inheritrange="1"/>
       </default>
       <default class="elbow">
-        <joint axis="0 1 0" armature="0.01" damping="0.5"/>
+        <joint axis="0 1 0" armature="0.01" damping="0.5" actuatorfrcrange="-40 40"/>
         <position kp="300" kv="10" forcerange="-40 40" inheritrange="1"/>
       </default>
     </default>

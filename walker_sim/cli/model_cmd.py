@@ -18,6 +18,7 @@ from typing import TYPE_CHECKING, Annotated  # noqa: E402
 import typer  # noqa: E402
 
 from walker_sim.errors import InputError, WalkerSimError  # noqa: E402
+from walker_sim.robot import names  # noqa: E402
 
 if TYPE_CHECKING:
     from walker_sim.robot.model_check import ModelReport
@@ -105,7 +106,9 @@ def register(app: typer.Typer) -> None:
 
     @model_app.command("render")
     def render(
-        keyframe: Annotated[str, typer.Option(help="Keyframe to show.")] = "walk_ready",
+        keyframe: Annotated[
+            str, typer.Option(help="Keyframe to show.")
+        ] = names.KEYFRAME_WALK_READY,
         out: Annotated[Path, typer.Option(help="PNG file to write.")] = Path("walker.png"),
         mjcf: Annotated[
             Path | None, typer.Option(help="Robot MJCF (default: the shipped Walker).")

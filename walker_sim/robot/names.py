@@ -118,5 +118,8 @@ KEYFRAMES: Final = (KEYFRAME_STAND, KEYFRAME_WALK_READY)
 
 # Added by walker_sim.sim.scene, not part of the robot file.
 FLOOR_GEOM: Final = "floor"
-FLOOR_HFIELD: Final = "lawn_heightfield"
+FLOOR_HFIELD: Final = "floor_heightfield"
+FLOOR_TEXTURE: Final = "floor_checker"
+FLOOR_MATERIAL: Final = "floor_material"
+SKY_TEXTURE: Final = "sky"
 SCENE_LIGHT: Final = "key_light"

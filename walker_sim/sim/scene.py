@@ -72,7 +72,7 @@ def scene_spec(ground: GroundParams, mjcf_path: Path | None = None) -> mujoco.Mj
     spec.visual.headlight.ambient = [0.3, 0.3, 0.3]
     spec.visual.headlight.diffuse = [0.5, 0.5, 0.5]
     spec.add_texture(
-        name="sky",
+        name=names.SKY_TEXTURE,
         type=mujoco.mjtTexture.mjTEXTURE_SKYBOX,
         builtin=mujoco.mjtBuiltin.mjBUILTIN_GRADIENT,
         rgb1=[0.55, 0.7, 0.85],
@@ -81,7 +81,7 @@ def scene_spec(ground: GroundParams, mjcf_path: Path | None = None) -> mujoco.Mj
         height=256,
     )
     spec.add_texture(
-        name="floor_checker",
+        name=names.FLOOR_TEXTURE,
         type=mujoco.mjtTexture.mjTEXTURE_2D,
         builtin=mujoco.mjtBuiltin.mjBUILTIN_CHECKER,
         rgb1=[0.25, 0.42, 0.22] if ground.kind == "lawn" else [0.55, 0.55, 0.55],
@@ -89,8 +89,8 @@ def scene_spec(ground: GroundParams, mjcf_path: Path | None = None) -> mujoco.Mj
         width=512,
         height=512,
     )
-    material = spec.add_material(name="floor_material", texrepeat=[20, 20], reflectance=0.05)
-    material.textures[mujoco.mjtTextureRole.mjTEXROLE_RGB] = "floor_checker"
+    material = spec.add_material(name=names.FLOOR_MATERIAL, texrepeat=[20, 20], reflectance=0.05)
+    material.textures[mujoco.mjtTextureRole.mjTEXROLE_RGB] = names.FLOOR_TEXTURE
 
     light = spec.worldbody.add_light(name=names.SCENE_LIGHT)
     light.pos = [0.0, -1.0, 3.5]
@@ -115,7 +115,7 @@ def scene_spec(ground: GroundParams, mjcf_path: Path | None = None) -> mujoco.Mj
         floor.hfieldname = names.FLOOR_HFIELD
         # the mean surface height is z = 0, like the flat ground's
         floor.pos = [0.0, 0.0, -ground.roughness_m * float(samples.mean())]
-    floor.material = "floor_material"
+    floor.material = names.FLOOR_MATERIAL
     floor.contype = 1
     floor.conaffinity = 1
     floor.condim = 3

@@ -15,7 +15,7 @@ from typer.testing import CliRunner
 
 from walker_sim.cli.app import app
 from walker_sim.errors import ModelError
-from walker_sim.robot.model_check import check_model
+from walker_sim.robot.model_check import Agreement, agreement_problems, check_model
 from walker_sim.robot.walker import default_mjcf_path
 
 runner = CliRunner()
@@ -162,3 +162,18 @@ def test_cli_render_unknown_keyframe(tmp_path: Path) -> None:
     assert (
         "error: no keyframe 'crouch' in the model (keyframes: stand, walk_ready)" in result.output
     )
+
+
+def test_library_disagreement_is_reported() -> None:
+    agreement = Agreement(
+        n_configurations=20,
+        mass_kg=0.0,
+        com_m=2e-6,
+        sole_position_m=0.0,
+        sole_rotation=0.0,
+        sole_jacobian=3e-7,
+    )
+    assert agreement_problems(agreement) == [
+        "MuJoCo and Pinocchio disagree on the CoM position: 2e-06 m (allowed 1e-09)",
+        "MuJoCo and Pinocchio disagree on the sole-site Jacobian: 3e-07 (allowed 1e-08)",
+    ]

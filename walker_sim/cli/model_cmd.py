@@ -66,7 +66,7 @@ def _format_report(report: ModelReport) -> list[str]:
     lines.append(
         f"MuJoCo vs Pinocchio over {a.n_configurations} random configurations: mass "
         f"{a.mass_kg:.1e} kg, CoM {a.com_m:.1e} m, sole position {a.sole_position_m:.1e} m, "
-        f"sole rotation {a.sole_rotation:.1e}"
+        f"sole rotation {a.sole_rotation:.1e}, sole Jacobian {a.sole_jacobian:.1e}"
     )
     return lines
 

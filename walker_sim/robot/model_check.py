@@ -30,6 +30,7 @@ FOOT_PLACEMENT_TOLERANCE_M = 0.0005
 MASS_TOLERANCE_KG = 1e-9
 POSITION_TOLERANCE_M = 1e-9
 ROTATION_TOLERANCE = 1e-9
+JACOBIAN_TOLERANCE = 1e-8
 
 
 @dataclass(frozen=True)
@@ -84,6 +85,7 @@ class Agreement:
     com_m: float
     sole_position_m: float
     sole_rotation: float  # max abs difference of rotation matrix entries
+    sole_jacobian: float  # max abs difference of the sole Jacobians, MuJoCo's qvel convention
 
 
 @dataclass(frozen=True)
@@ -217,20 +219,28 @@ def random_configuration(walker: WalkerModel, rng: np.random.Generator) -> np.nd
 
 
 def compare_libraries(walker: WalkerModel, n_configurations: int = 20, seed: int = 0) -> Agreement:
-    """Largest differences between MuJoCo and Pinocchio in mass, CoM and sole poses."""
+    """Largest differences between MuJoCo and Pinocchio in mass, CoM, sole poses and Jacobians.
+
+    Pinocchio's Jacobian maps its v (free-flyer linear velocity in the pelvis frame) and MuJoCo's
+    maps qvel (linear velocity in the world): J_mj = J_pin T with T = dv/dqvel = diag(R^T, I).
+    """
     m, pm = walker.mj_model, walker.pin_model
     data, pdata = mujoco.MjData(m), pm.createData()
     rng = np.random.default_rng(seed)
     mass_err = abs(float(np.sum(m.body_mass)) - pin.computeTotalMass(pm))
-    com_err = pos_err = rot_err = 0.0
+    com_err = pos_err = rot_err = jac_err = 0.0
+    jacp, jacr = np.zeros((3, m.nv)), np.zeros((3, m.nv))
     for _ in range(n_configurations):
         qpos = random_configuration(walker, rng)
         data.qpos[:] = qpos
         mujoco.mj_kinematics(m, data)
         mujoco.mj_comPos(m, data)
         q = q_pin_from_mj(qpos)
-        com = pin.centerOfMass(pm, pdata, q)  # also runs forward kinematics
+        com = pin.centerOfMass(pm, pdata, q)
+        pin.computeJointJacobians(pm, pdata, q)
         pin.updateFramePlacements(pm, pdata)
+        dv_dqvel = np.eye(m.nv)
+        dv_dqvel[0:3, 0:3] = data.xmat[walker.pelvis_body_id].reshape(3, 3).T
         com_err = max(com_err, float(np.abs(com - data.subtree_com[0]).max()))
         for ft in walker.feet:
             placement = pdata.oMf[ft.sole_frame_id]
@@ -240,18 +250,23 @@ def compare_libraries(walker: WalkerModel, n_configurations: int = 20, seed: int
             )
             rot_mj = data.site_xmat[ft.sole_site_id].reshape(3, 3)
             rot_err = max(rot_err, float(np.abs(placement.rotation - rot_mj).max()))
-    return Agreement(n_configurations, mass_err, com_err, pos_err, rot_err)
+            mujoco.mj_jacSite(m, data, jacp, jacr, ft.sole_site_id)
+            jac_pin = pin.getFrameJacobian(pm, pdata, ft.sole_frame_id, pin.LOCAL_WORLD_ALIGNED)
+            jac_mj = np.vstack([jacp, jacr])
+            jac_err = max(jac_err, float(np.abs(jac_mj - jac_pin @ dv_dqvel).max()))
+    return Agreement(n_configurations, mass_err, com_err, pos_err, rot_err, jac_err)
 
 
-def _agreement_problems(agreement: Agreement) -> list[str]:
+def agreement_problems(agreement: Agreement) -> list[str]:
     checks = (
-        ("total mass", agreement.mass_kg, MASS_TOLERANCE_KG, "kg"),
-        ("CoM position", agreement.com_m, POSITION_TOLERANCE_M, "m"),
-        ("sole-site position", agreement.sole_position_m, POSITION_TOLERANCE_M, "m"),
+        ("total mass", agreement.mass_kg, MASS_TOLERANCE_KG, " kg"),
+        ("CoM position", agreement.com_m, POSITION_TOLERANCE_M, " m"),
+        ("sole-site position", agreement.sole_position_m, POSITION_TOLERANCE_M, " m"),
         ("sole-site rotation", agreement.sole_rotation, ROTATION_TOLERANCE, ""),
+        ("sole-site Jacobian", agreement.sole_jacobian, JACOBIAN_TOLERANCE, ""),
     )
     return [
-        f"MuJoCo and Pinocchio disagree on the {what}: {err:.3g} {unit} (allowed {tol:g})".rstrip()
+        f"MuJoCo and Pinocchio disagree on the {what}: {err:.3g}{unit} (allowed {tol:g})"
         for what, err, tol, unit in checks
         if not err <= tol
     ]
@@ -297,7 +312,7 @@ def inspect_model(mjcf_path: Path | None = None, n_configurations: int = 20) -> 
     keyframes = tuple(_keyframe_figures(walker, data, k, problems) for k in names.KEYFRAMES)
     problems += _sole_site_problems(walker)
     agreement = compare_libraries(walker, n_configurations)
-    problems += _agreement_problems(agreement)
+    problems += agreement_problems(agreement)
     half = walker.left_foot.sole_half_size_m
     return ModelReport(
         mjcf_path=walker.mjcf_path,

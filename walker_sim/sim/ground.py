@@ -39,7 +39,8 @@ class GroundParams:
         roughness_m: peak-to-peak height [m] of a seeded random heightfield; 0 gives a flat plane.
         roughness_cell_m: horizontal size of one heightfield cell [m]; the field is smoothed over
             a few cells, so bumps are a few cells wide.
-        extent_m: half side of the square heightfield [m] around the origin.
+        extent_m: half side of the square heightfield [m] around the origin; beyond it there is
+            no ground.
         seed: seed of the heightfield (only used when ``roughness_m > 0``).
         standing_sinkage_m: measured standing sinkage of the 46 kg Walker (see the module doc).
     """

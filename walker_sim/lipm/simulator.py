@@ -44,9 +44,7 @@ IntArray = NDArray[np.intp]
 BoolArray = NDArray[np.bool_]
 
 #: Float elements per chunk buffer: bounds memory for large batches (see ``_chunk_ticks``).
-_CHUNK_ELEMENTS = 1 << 20
-#: A desired ZMP farther than this from the applied one counts as saturated [m].
-_SATURATION_TOL_M = 1e-9
+_CHUNK_ELEMENTS = 1 << 16
 
 
 @dataclass(frozen=True)
@@ -153,7 +151,6 @@ class LipmResult:
     final_com_xy_m: FloatArray
     final_com_vel_xy_m_s: FloatArray
     max_cp_error_m: FloatArray
-    max_cp_error_xy_m: FloatArray
     zmp_offset_peak_xy_m: FloatArray
     zmp_offset_integral_xy_m_s: FloatArray
     zmp_desired_offset_peak_xy_m: FloatArray
@@ -191,12 +188,16 @@ class _TimeTables:
 
 @dataclass(frozen=True, eq=False)
 class _LawTables:
-    """Per tick and law pair: p_des = p_nom + alpha (ξ − ξ_ref) + gamma (ξ0_meas − ξ0_plan)."""
+    """Per tick and law pair: p_des = p_nom + alpha (ξ − ξ_ref) + gamma (ξ0_meas − ξ0_plan).
 
-    alpha: FloatArray  # (K, n_pairs, 2)
-    zmp_nominal_xy_m: FloatArray  # (K, n_pairs, 2)
-    gamma: FloatArray  # (K, n_pairs, 2)
-    target_growth: FloatArray  # (K, n_pairs, 2): e^{ω τ}, target = p_ref + growth (ξ0 − p_ref)
+    Axis-major layout (K, 2, n_pairs), like the tick loop's (2, n_runs) state: numpy's inner loops
+    then run along the runs instead of along the two axes.
+    """
+
+    alpha: FloatArray  # (K, 2, n_pairs)
+    zmp_nominal_xy_m: FloatArray  # (K, 2, n_pairs)
+    gamma: FloatArray  # (K, 2, n_pairs)
+    target_growth: FloatArray  # (K, 2, n_pairs): e^{ω τ}, target = p_ref + growth (ξ0 − p_ref)
     measured_axes: BoolArray  # (n_pairs, 2): the law extrapolates from the measured ξ0
     measured: bool
 
@@ -280,7 +281,7 @@ def _build_law_tables(tt: _TimeTables, pairs: Sequence[tuple[LawSpec, LawSpec]])
     K = tt.n_ticks
     omega = tt.plan.omega_per_s
     T = tt.plan.gait.step_period_s
-    shape = (K, len(pairs), 2)
+    shape = (K, 2, len(pairs))
     alpha, p_nom, gamma, growth = (np.empty(shape) for _ in range(4))
     t_law, t_left = tt.law_step_time_s[:K], tt.law_time_left_s[:K]
     for j, pair in enumerate(pairs):
@@ -290,12 +291,12 @@ def _build_law_tables(tt: _TimeTables, pairs: Sequence[tuple[LawSpec, LawSpec]])
             g = np.exp(omega * (t_law + dt))
             target = p_ref + g * (tt.cp_start_planned_xy_m[:K, axis] - p_ref)
             a_xi, a_t = law_affine_gains(law, np.exp(omega * dt))
-            alpha[:, j, axis] = a_xi
-            p_nom[:, j, axis] = (
+            alpha[:, axis, j] = a_xi
+            p_nom[:, axis, j] = (
                 p_ref if law.kind == "open_loop" else a_xi * tt.cp_ref_xy_m[:K, axis] + a_t * target
             )
-            gamma[:, j, axis] = a_t * g if law.xi0 == "measured" else 0.0
-            growth[:, j, axis] = g
+            gamma[:, axis, j] = a_t * g if law.xi0 == "measured" else 0.0
+            growth[:, axis, j] = g
     measured_axes = np.array([[law.xi0 == "measured" for law in pair] for pair in pairs])
     return _LawTables(alpha, p_nom, gamma, growth, measured_axes, bool(measured_axes.any()))
 
@@ -332,6 +333,7 @@ def _per_run_laws(law: LawSpec | Sequence[LawSpec], axis: str) -> list[LawSpec] 
 
 
 def _edge_names(delta_xy_m: FloatArray, yaw_rad: float) -> NDArray[np.str_]:
+    """Polygon side (front/back/left/right, walk frame) of desired − projected ZMP, (k, 2)."""
     c, s = math.cos(yaw_rad), math.sin(yaw_rad)
     fwd = c * delta_xy_m[..., 0] + s * delta_xy_m[..., 1]
     side = -s * delta_xy_m[..., 0] + c * delta_xy_m[..., 1]
@@ -418,6 +420,7 @@ def _run(
     n: int,
     record: bool,
 ) -> LipmResult:
+    """The batch: internal arrays are axis-major, (2, n) per tick and (m, 2, n) per chunk."""
     K, h, tick = tt.n_ticks, params.control_period_s, tt.tick
     omega = tt.plan.omega_per_s
     push_gain = 1.0 / (params.mass_kg * omega**2)
@@ -425,167 +428,218 @@ def _run(
     for f, d, t0 in push_arrays:
         k_start = np.broadcast_to(np.rint(t0 / h).astype(np.intp), (n,))
         k_end = np.broadcast_to(np.rint((t0 + d) / h).astype(np.intp), (n,))
-        offset = np.broadcast_to(f * push_gain, (n, 2))
-        pushes.append((k_start, k_end, offset, np.broadcast_to(f, (n, 2))))
+        force = np.ascontiguousarray(np.broadcast_to(f, (n, 2)).T)
+        pushes.append((k_start, k_end, force * push_gain, force))
     push_lo = min((int(p[0].min()) for p in pushes), default=K)
     push_hi = max((int(p[1].max()) for p in pushes), default=0)
 
-    start = tt.cp_ref_xy_m[0]
-    xi = np.tile(start, (n, 1))
-    com = xi.copy()
-    xi0m = xi.copy()
-    lag_keep = math.exp(-h / params.zmp_lag_s) if params.zmp_lag_s > 0.0 else 0.0
-    p_lagged = np.tile(tt.zmp_ref_xy_m[0], (n, 1))
+    lag = params.zmp_lag_s > 0.0
+    lag_keep = math.exp(-h / params.zmp_lag_s) if lag else 0.0
+    p_lagged = np.repeat(tt.zmp_ref_xy_m[0][:, None], n, axis=1)
     cp_gain, cp_zmp_gain = tick.cp_gain, tick.cp_zmp_gain
+    thr2 = params.fall_cp_error_m**2
+    polygons, poly_idx, is_rect = tt.polygons, tt.polygon_index, tt.is_rect
+    lo_tab, hi_tab, latch = tt.rect_lo_xy_m[:, :, None], tt.rect_hi_xy_m[:, :, None], tt.latch
+    xiref_tab = tt.cp_ref_xy_m[:, :, None]
+    xi0p_tab = tt.cp_start_planned_xy_m[:, :, None]
+    pref_tab = tt.zmp_ref_xy_m[:, :, None]
+    measured = lt.measured
 
-    L = max(16, min(K, _CHUNK_ELEMENTS // (2 * n)))
-    xi_buf = np.empty((L, n, 2))
-    pd_buf = np.empty((L, n, 2))
-    pa_buf = np.empty((L, n, 2))
-    latch_buf = np.empty((L, n, 2)) if (lt.measured and record) else None
+    L = int(min(K, max(16, _CHUNK_ELEMENTS // (2 * n))))
+    xi_buf = np.empty((L + 1, 2, n))  # CP at tick starts; slot m holds the state after the chunk
+    pd_buf = np.empty((L, 2, n))  # desired ZMP
+    pc_buf = np.empty((L, 2, n))  # desired ZMP projected onto the polygon (commanded)
+    pa_buf = np.empty((L, 2, n)) if lag else pc_buf  # applied ZMP
+    latch_buf = np.empty((L, 2, n)) if (measured and record) else None
+    tmp = np.empty((2, n))
+    tmp2 = np.empty((2, n))
+    xi_buf[0] = xiref_tab[0]
+    com = xi_buf[0].copy()
+    xi0m = xi_buf[0].copy()
+
+    # CoM weights of u_j: row 0 at the capture check, row 1 at the end (see the chunk loop).
+    kc = min(tt.capture_tick, K)
+    j_all = np.arange(K)
+    com_weights = np.zeros((2, K))
+    com_weights[0, :kc] = tick.com_gain ** (kc - 1 - j_all[:kc])
+    com_weights[1] = tick.com_gain ** (K - 1 - j_all)
+    com_acc = np.zeros((2, 2, n))
+    cap_xi = np.empty((2, n))
+    cap_com = np.empty((2, n))
 
     fall_tick = np.full(n, K + 1, dtype=np.intp)
-    max_err = np.zeros(n)
-    max_err_xy = np.zeros((n, 2))
-    pa_peak = np.zeros((n, 2))
-    pd_peak = np.zeros((n, 2))
-    pa_int = np.zeros((n, 2))
-    sat_time = np.zeros(n)
+    max_err2 = np.zeros(n)
+    pa_peak = np.zeros((2, n))
+    pd_peak = np.zeros((2, n))
+    pa_int = np.zeros((2, n))
+    sat_count = np.zeros(n, dtype=np.int64)
     sat_tick = np.full(n, -1, dtype=np.intp)
-    sat_pd = np.full((n, 2), np.nan)
+    sat_pd = np.full((2, n), np.nan)
     sat_edge = np.full(n, "", dtype="<U5")
-    cap_xi = np.empty((n, 2))
-    cap_com = np.empty((n, 2))
-    thr = params.fall_cp_error_m
-    polygons, poly_idx, is_rect = tt.polygons, tt.polygon_index, tt.is_rect
-    lo_tab, hi_tab, latch = tt.rect_lo_xy_m, tt.rect_hi_xy_m, tt.latch
     yaw = tt.plan.gait.yaw_rad
 
     series: dict[str, FloatArray] = {}
     if record:
         for name in ("com", "cp", "pd", "pa", "force", "target"):
-            series[name] = np.empty((n, K + 1, 2))
+            series[name] = np.zeros((n, K + 1, 2))
 
     def project(p: FloatArray, k: int) -> FloatArray:
         if is_rect[k]:
             return np.minimum(np.maximum(p, lo_tab[k]), hi_tab[k])
-        return polygons[poly_idx[k]].project(p)
+        return np.ascontiguousarray(polygons[poly_idx[k]].project(p.T).T)
+
+    def push_offset(k: int) -> FloatArray:
+        off = np.zeros((2, n))
+        for k_start, k_end, offset, _ in pushes:
+            off += offset * ((k >= k_start) & (k < k_end))
+        return off
 
     for k0 in range(0, K, L):
         k1 = min(k0 + L, K)
+        m = k1 - k0
         sl = slice(k0, k1)
         if n_pairs == 1:
             alpha_c, pnom_c, gamma_c = lt.alpha[sl], lt.zmp_nominal_xy_m[sl], lt.gamma[sl]
         else:
-            alpha_c = lt.alpha[sl][:, law_idx]
-            pnom_c = lt.zmp_nominal_xy_m[sl][:, law_idx]
-            gamma_c = lt.gamma[sl][:, law_idx]
-        xiref_c = tt.cp_ref_xy_m[sl]
-        xi0p_c = tt.cp_start_planned_xy_m[sl]
-        # The tick loop: control law, projection, lag, push, exact CP update. Nothing else.
+            alpha_c = lt.alpha[sl][:, :, law_idx]
+            pnom_c = lt.zmp_nominal_xy_m[sl][:, :, law_idx]
+            gamma_c = lt.gamma[sl][:, :, law_idx] if measured else lt.gamma[sl]
+        xiref_c, xi0p_c = xiref_tab[sl], xi0p_tab[sl]
+        # The tick loop: control law, projection, lag, push, exact CP update; nothing else.
         for k in range(k0, k1):
             j = k - k0
-            xi_buf[j] = xi
-            pd = pnom_c[j] + alpha_c[j] * (xi - xiref_c[j])
-            if lt.measured:
+            xj, pdj, pcj = xi_buf[j], pd_buf[j], pc_buf[j]
+            np.subtract(xj, xiref_c[j], out=pdj)
+            pdj *= alpha_c[j]
+            pdj += pnom_c[j]
+            if measured:
                 if latch[k]:
-                    xi0m = xi
-                pd += gamma_c[j] * (xi0m - xi0p_c[j])
+                    xi0m[...] = xj
+                np.subtract(xi0m, xi0p_c[j], out=tmp)
+                tmp *= gamma_c[j]
+                pdj += tmp
                 if latch_buf is not None:
                     latch_buf[j] = xi0m
-            pd_buf[j] = pd
-            pa = project(pd, k)
-            if lag_keep:
-                p_lagged = project(pa + lag_keep * (p_lagged - pa), k)
-                pa = p_lagged
-            pa_buf[j] = pa
+            if is_rect[k]:
+                np.maximum(pdj, lo_tab[k], out=pcj)
+                np.minimum(pcj, hi_tab[k], out=pcj)
+            else:
+                pcj[...] = project(pdj, k)
+            src = pcj
+            if lag:
+                p_lagged = project(pcj + lag_keep * (p_lagged - pcj), k)
+                pa_buf[j] = p_lagged
+                src = pa_buf[j]
             if push_lo <= k < push_hi:
-                for k_start, k_end, offset, _ in pushes:
-                    active = (k >= k_start) & (k < k_end)
-                    pa = pa - offset * active[:, None]
-            xi = cp_gain * xi + cp_zmp_gain * pa
-        m = k1 - k0
-        xi_c, pd_c, pa_c = xi_buf[:m], pd_buf[:m], pa_buf[:m]
+                np.subtract(src, push_offset(k), out=tmp)
+                src = tmp
+            np.multiply(src, cp_zmp_gain, out=tmp2)
+            np.multiply(xj, cp_gain, out=xi_buf[j + 1])
+            xi_buf[j + 1] += tmp2
+
+        xi_c, pd_c, pc_c, pa_c = xi_buf[:m], pd_buf[:m], pc_buf[:m], pa_buf[:m]
         ks = np.arange(k0, k1)
-        force_c = np.zeros((m, n, 2))
-        peff_c = pa_c.copy()
-        for k_start, k_end, offset, force in pushes:
-            active = (ks[:, None] >= k_start) & (ks[:, None] < k_end)
-            peff_c -= offset * active[..., None]
-            force_c += force * active[..., None]
-        u = tick.com_cp_gain * xi_c + tick.com_zmp_gain * peff_c
-        u[0] += tick.com_gain * com
-        y = _prefix_scan(u, tick.com_gain)
-        com_c = np.concatenate([com[None], y[:-1]], axis=0)
+        in_push = k0 < push_hi and k1 > push_lo
+        force_c = None
+        peff_c = pa_c
+        if in_push:
+            peff_c = pa_c.copy()
+            force_c = np.zeros((m, 2, n))
+            for k_start, k_end, offset, force in pushes:
+                on = ((ks[:, None] >= k_start) & (ks[:, None] < k_end))[:, None, :]
+                peff_c -= offset * on
+                force_c += force * on
+        # CoM: x' = e^{-ωh} x + u with u = sinh(ωh) ξ + (1 − e^{-ωh} − sinh(ωh)) p_eff. Recorded
+        # runs need it at every tick (prefix scan); otherwise it is needed only at the capture
+        # check and at the end, as weighted sums over the chunk (one matrix product each).
+        if record:
+            u = tick.com_cp_gain * xi_c + tick.com_zmp_gain * peff_c
+            u[0] += tick.com_gain * com
+            y = _prefix_scan(u, tick.com_gain)
+            com_c = np.concatenate([com[None], y[:-1]], axis=0)
+            if k0 <= tt.capture_tick < k1:
+                cap_com[:] = com_c[tt.capture_tick - k0]
+            com = y[-1]
+        else:
+            w = com_weights[:, sl]
+            com_acc += tick.com_cp_gain * (w @ xi_c.reshape(m, 2 * n)).reshape(2, 2, n)
+            com_acc += tick.com_zmp_gain * (w @ peff_c.reshape(m, 2 * n)).reshape(2, 2, n)
         if k0 <= tt.capture_tick < k1:
             cap_xi[:] = xi_c[tt.capture_tick - k0]
-            cap_com[:] = com_c[tt.capture_tick - k0]
-        com = y[-1]
 
-        err_xy = np.abs(xi_c - xiref_c[:, None, :])
-        err = np.hypot(err_xy[..., 0], err_xy[..., 1])
-        over = err > thr
-        new = over.any(axis=0) & (fall_tick > K)
+        # Metrics over the chunk; a run's metrics stop at its fall sample.
+        pref_c = pref_tab[sl]
+        chunk = _chunk_metrics(xi_c, xiref_c, pd_c, pc_c, pa_c, pref_c, None, h)
+        active = fall_tick >= k0
+        new = (chunk.max_err2 > thr2) & (fall_tick > K)
         if new.any():
-            fall_tick[new] = k0 + np.argmax(over[:, new], axis=0)
-        alive = ks[:, None] <= fall_tick[None, :]
-        w = alive[..., None]
-        max_err = np.maximum(max_err, np.where(alive, err, 0.0).max(axis=0))
-        max_err_xy = np.maximum(max_err_xy, np.where(w, err_xy, 0.0).max(axis=0))
-        pref_c = tt.zmp_ref_xy_m[sl][:, None, :]
-        dpa = np.where(w, np.abs(pa_c - pref_c), 0.0)
-        pa_peak = np.maximum(pa_peak, dpa.max(axis=0))
-        pa_int += dpa.sum(axis=0) * h
-        pd_peak = np.maximum(pd_peak, np.where(w, np.abs(pd_c - pref_c), 0.0).max(axis=0))
-        delta = pd_c - pa_c
-        sat = (np.hypot(delta[..., 0], delta[..., 1]) > _SATURATION_TOL_M) & alive
-        sat_time += sat.sum(axis=0) * h
-        first = sat.any(axis=0) & (sat_tick < 0)
+            cols = np.nonzero(new)[0]
+            e_cols = xi_c[:, :, cols] - xiref_c
+            over = e_cols[:, 0] ** 2 + e_cols[:, 1] ** 2 > thr2
+            fall_tick[cols] = k0 + np.argmax(over, axis=0)
+            alive = ks[:, None] <= fall_tick[None, cols]
+            sub = _chunk_metrics(
+                xi_c[:, :, cols],
+                xiref_c,
+                pd_c[:, :, cols],
+                pc_c[:, :, cols],
+                pa_c[:, :, cols],
+                pref_c,
+                alive,
+                h,
+            )
+            chunk.replace_columns(cols, sub)
+        max_err2 = np.where(active, np.maximum(max_err2, chunk.max_err2), max_err2)
+        pa_peak = np.where(active, np.maximum(pa_peak, chunk.pa_peak), pa_peak)
+        pa_int = np.where(active, pa_int + chunk.pa_int, pa_int)
+        pd_peak = np.where(active, np.maximum(pd_peak, chunk.pd_peak), pd_peak)
+        sat_count += np.where(active, chunk.sat_count, 0)
+        first = (chunk.sat_count > 0) & (sat_tick < 0) & active
         if first.any():
-            j_first = np.argmax(sat[:, first], axis=0)
             runs = np.nonzero(first)[0]
+            j_first = chunk.sat_first[runs]
             sat_tick[runs] = k0 + j_first
-            sat_pd[runs] = pd_c[j_first, runs]
-            sat_edge[runs] = _edge_names(delta[j_first, runs], yaw)
+            sat_pd[:, runs] = pd_c[j_first, :, runs].T
+            sat_edge[runs] = _edge_names((pd_c[j_first, :, runs] - pc_c[j_first, :, runs]), yaw)
         if record:
-            series["com"][:, sl] = com_c.transpose(1, 0, 2)
-            series["cp"][:, sl] = xi_c.transpose(1, 0, 2)
-            series["pd"][:, sl] = pd_c.transpose(1, 0, 2)
-            series["pa"][:, sl] = pa_c.transpose(1, 0, 2)
-            series["force"][:, sl] = force_c.transpose(1, 0, 2)
-            growth = lt.target_growth[sl][:, law_idx]
-            pr = tt.zmp_ref_xy_m[sl][:, None, :]
-            xi0 = xi0p_c[:, None, :]
+            series["com"][:, sl] = com_c.transpose(2, 0, 1)
+            series["cp"][:, sl] = xi_c.transpose(2, 0, 1)
+            series["pd"][:, sl] = pd_c.transpose(2, 0, 1)
+            series["pa"][:, sl] = pa_c.transpose(2, 0, 1)
+            if force_c is not None:
+                series["force"][:, sl] = force_c.transpose(2, 0, 1)
+            growth = lt.target_growth[sl][:, :, law_idx]
+            xi0: FloatArray = np.broadcast_to(xi0p_c, (m, 2, n))
             if latch_buf is not None:
-                xi0 = np.where(lt.measured_axes[law_idx][None], latch_buf[:m], xi0)
-            series["target"][:, sl] = (pr + growth * (xi0 - pr)).transpose(1, 0, 2)
+                xi0 = np.where(lt.measured_axes[law_idx].T[None], latch_buf[:m], xi0)
+            series["target"][:, sl] = (pref_c + growth * (xi0 - pref_c)).transpose(2, 0, 1)
+        xi_buf[0] = xi_buf[m]
 
+    xi = xi_buf[0].copy()
+    if not record:
+        cap_com[:] = tick.com_gain**kc * com + com_acc[0]
+        com = tick.com_gain**K * com + com_acc[1]
     # Final sample (state after the last tick).
-    err_xy_end = np.abs(xi - tt.cp_ref_xy_m[K])
-    err_end = np.hypot(err_xy_end[:, 0], err_xy_end[:, 1])
-    new = (err_end > thr) & (fall_tick > K)
-    fall_tick[new] = K
-    alive_end = fall_tick >= K
-    max_err = np.where(alive_end, np.maximum(max_err, err_end), max_err)
-    max_err_xy = np.where(alive_end[:, None], np.maximum(max_err_xy, err_xy_end), max_err_xy)
-    if tt.capture_tick == K:
+    err_end = xi - xiref_tab[K]
+    err2_end = err_end[0] ** 2 + err_end[1] ** 2
+    fall_tick[(err2_end > thr2) & (fall_tick > K)] = K
+    max_err2 = np.where(fall_tick >= K, np.maximum(max_err2, err2_end), max_err2)
+    if tt.capture_tick >= K:
         cap_xi[:] = xi
         cap_com[:] = com
     if not (np.all(np.isfinite(xi)) and np.all(np.isfinite(com))):
+        bad = np.nonzero(~np.isfinite(xi).all(axis=0))[0][:10].tolist()
         raise SimulationDiverged(
-            "LIPM state became non-finite; check the pushes and the law parameters "
-            f"(runs {np.nonzero(~np.isfinite(xi).all(axis=1))[0][:10].tolist()})"
+            f"LIPM state became non-finite in runs {bad}; check the pushes and the law parameters"
         )
     fell = fall_tick <= K
-    cap_speed = omega * np.hypot(*(cap_xi - cap_com).T)
-    captured = ~fell & tt.final_polygon.contains(cap_xi) & (cap_speed < params.capture_speed_m_s)
-    sat_time_s = np.where(sat_tick >= 0, sat_tick * h, np.nan)
-    sat_seg = np.where(sat_tick >= 0, tt.segment_index[np.maximum(sat_tick, 0)], -1)
+    cap_speed = omega * np.hypot(cap_xi[0] - cap_com[0], cap_xi[1] - cap_com[1])
+    captured = ~fell & tt.final_polygon.contains(cap_xi.T) & (cap_speed < params.capture_speed_m_s)
 
     lipm_series = None
     if record:
-        series["cp"][:, K] = xi
-        series["com"][:, K] = com
+        series["cp"][:, K] = xi.T
+        series["com"][:, K] = com.T
         for name in ("pd", "pa", "force", "target"):
             series[name][:, K] = series[name][:, K - 1]
         starts = np.array([s.start_time_s for s in tt.plan.segments])
@@ -614,20 +668,69 @@ def _run(
         fall_time_s=np.where(fell, fall_tick * h, np.nan),
         captured=captured,
         capture_check_time_s=tt.capture_tick * h,
-        capture_cp_xy_m=cap_xi,
+        capture_cp_xy_m=cap_xi.T.copy(),
         capture_com_speed_m_s=cap_speed,
-        final_cp_xy_m=xi,
-        final_com_xy_m=com,
-        final_com_vel_xy_m_s=omega * (xi - com),
-        max_cp_error_m=max_err,
-        max_cp_error_xy_m=max_err_xy,
-        zmp_offset_peak_xy_m=pa_peak,
-        zmp_offset_integral_xy_m_s=pa_int,
-        zmp_desired_offset_peak_xy_m=pd_peak,
-        saturated_time_s=sat_time,
-        saturation_onset_time_s=sat_time_s,
-        saturation_onset_segment=sat_seg,
-        saturation_onset_zmp_desired_xy_m=sat_pd,
+        final_cp_xy_m=xi.T.copy(),
+        final_com_xy_m=com.T.copy(),
+        final_com_vel_xy_m_s=omega * (xi - com).T,
+        max_cp_error_m=np.sqrt(max_err2),
+        zmp_offset_peak_xy_m=pa_peak.T.copy(),
+        zmp_offset_integral_xy_m_s=pa_int.T.copy(),
+        zmp_desired_offset_peak_xy_m=pd_peak.T.copy(),
+        saturated_time_s=sat_count * h,
+        saturation_onset_time_s=np.where(sat_tick >= 0, sat_tick * h, np.nan),
+        saturation_onset_segment=np.where(
+            sat_tick >= 0, tt.segment_index[np.maximum(sat_tick, 0)], -1
+        ),
+        saturation_onset_zmp_desired_xy_m=sat_pd.T.copy(),
         saturation_onset_edge=sat_edge,
         series=lipm_series,
+    )
+
+
+@dataclass
+class _ChunkMetrics:
+    """Reductions of one chunk over its ticks, per run (axis-major: (2, n) for per-axis values)."""
+
+    max_err2: FloatArray  # (n,) max |ξ − ξ_ref|²
+    pa_peak: FloatArray  # (2, n) max |p_applied − p_ref|
+    pa_int: FloatArray  # (2, n) Σ |p_applied − p_ref| h
+    pd_peak: FloatArray  # (2, n) max |p_desired − p_ref|
+    sat_count: IntArray  # (n,) ticks with the desired ZMP outside the polygon
+    sat_first: IntArray  # (n,) first such tick in the chunk (0 if none)
+
+    def replace_columns(self, cols: IntArray, other: _ChunkMetrics) -> None:
+        for name in ("max_err2", "pa_peak", "pa_int", "pd_peak", "sat_count", "sat_first"):
+            getattr(self, name)[..., cols] = getattr(other, name)
+
+
+def _chunk_metrics(
+    xi_c: FloatArray,
+    xiref_c: FloatArray,
+    pd_c: FloatArray,
+    pc_c: FloatArray,
+    pa_c: FloatArray,
+    pref_c: FloatArray,
+    alive: BoolArray | None,
+    h: float,
+) -> _ChunkMetrics:
+    """Chunk reductions over (m, 2, n) arrays; ``alive`` (m, n) masks samples after a fall."""
+    err = xi_c - xiref_c
+    err2 = err[:, 0] ** 2 + err[:, 1] ** 2
+    dev_a = np.abs(pa_c - pref_c)
+    dev_d = np.abs(pd_c - pref_c)
+    # The projection returns the desired ZMP bit for bit when it lies inside the polygon.
+    sat = (pd_c[:, 0] != pc_c[:, 0]) | (pd_c[:, 1] != pc_c[:, 1])
+    if alive is not None:
+        err2 *= alive
+        dev_a *= alive[:, None, :]
+        dev_d *= alive[:, None, :]
+        sat &= alive
+    return _ChunkMetrics(
+        max_err2=err2.max(axis=0),
+        pa_peak=dev_a.max(axis=0),
+        pa_int=dev_a.sum(axis=0) * h,
+        pd_peak=dev_d.max(axis=0),
+        sat_count=sat.sum(axis=0),
+        sat_first=np.argmax(sat, axis=0),
     )

@@ -101,7 +101,13 @@ class ControllerConfig(StrictModel):
     sagittal: LawConfig = LawConfig(law="ecps")
     lateral: LawConfig = LawConfig(law="ecps")
     zmp_gain: Annotated[float, Field(ge=0.0, le=1000.0, allow_inf_nan=False)] = 1.0
-    """k_f of the position-based ZMP control, eq. (9) (full-body model only)."""
+    """k_f m of the position-based ZMP control, eq. (9) (full-body model only)."""
+    zmp_damping_per_s: Annotated[float, Field(ge=0.0, le=1000.0, allow_inf_nan=False)] = 0.0
+    """Damping of the eq. (9) CoM shift: ẍ_d gets −D ẋ_d (not in the paper)."""
+    zmp_leak_per_s2: Annotated[float, Field(ge=0.0, le=10000.0, allow_inf_nan=False)] = 0.0
+    """Leak of the eq. (9) CoM shift back to the plan: ẍ_d gets −L x_d (not in the paper)."""
+    zmp_reference_filter_s: Annotated[float, Field(ge=0.0, le=1.0, allow_inf_nan=False)] = 0.0
+    """First-order filter on the desired ZMP the inner loop tracks (0: none)."""
 
 
 class LipmConfig(StrictModel):
@@ -134,6 +140,8 @@ class WalkerConfig(StrictModel):
     control_period_s: Annotated[float, Field(gt=1e-5, le=0.02, allow_inf_nan=False)] = 0.001
     state_source: Literal["estimate", "ground_truth"] = "estimate"
     ik_solver: str = "osqp"
+    gravity_feedforward: bool = True
+    """Add the static gravity torques / servo stiffness to the joint targets (removes the sag)."""
     ground: GroundConfig = GroundConfig()
 
     @model_validator(mode="after")

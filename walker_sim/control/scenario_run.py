@@ -165,6 +165,10 @@ class WalkerRun:
             law_x=law_spec(scenario.controller.sagittal),
             law_y=law_spec(scenario.controller.lateral),
             ik_solver=cfg.ik_solver,
+            gravity_feedforward=cfg.gravity_feedforward,
+            zmp_damping_per_s=scenario.controller.zmp_damping_per_s,
+            zmp_leak_per_s2=scenario.controller.zmp_leak_per_s2,
+            zmp_reference_filter_s=scenario.controller.zmp_reference_filter_s,
         )
         self.controller = WalkingController(
             robot, self.plan, self.params, initial_q_pin(robot, qpos0)

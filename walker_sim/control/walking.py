@@ -19,6 +19,7 @@ from numpy.typing import NDArray
 
 from walker_sim.control.estimator import StateEstimate
 from walker_sim.control.gait_reference import GaitReference, GaitSample
+from walker_sim.control.gravity_feedforward import GravityFeedforward
 from walker_sim.control.zmp_control import ZmpController
 from walker_sim.core.capture_point import LawSpec, desired_zmp, law_step_time_s
 from walker_sim.core.footsteps import FootstepPlan
@@ -43,6 +44,10 @@ class WalkingParams:
     law_x: LawSpec
     law_y: LawSpec
     ik_solver: str = "osqp"
+    gravity_feedforward: bool = True
+    zmp_damping_per_s: float = 0.0
+    zmp_leak_per_s2: float = 0.0
+    zmp_reference_filter_s: float = 0.0
     com_cost: float = 100.0
     foot_cost: float = 1000.0
     pelvis_cost: float = 10.0
@@ -82,7 +87,13 @@ class WalkingController:
         self.omega = plan.omega_per_s
         self.reference = GaitReference(plan, params.swing_height_m)
         self.zmp_control = ZmpController(
-            params.zmp_gain, robot.total_mass_kg, params.com_height_m, params.control_period_s
+            params.zmp_gain,
+            robot.total_mass_kg,
+            params.com_height_m,
+            params.control_period_s,
+            damping_per_s=params.zmp_damping_per_s,
+            leak_per_s2=params.zmp_leak_per_s2,
+            reference_filter_s=params.zmp_reference_filter_s,
         )
         model = robot.pin_model
         self.com_task = ComTask(cost=params.com_cost)
@@ -116,6 +127,7 @@ class WalkingController:
         self._foot_rotation = [np.eye(3), np.eye(3)]
         self._zero6 = np.zeros(6)
         self.q_joints_target = np.zeros(robot.n_joints)
+        self.gravity = GravityFeedforward(robot) if params.gravity_feedforward else None
 
     @property
     def sample(self) -> GaitSample:
@@ -212,7 +224,27 @@ class WalkingController:
 
         q = self.ik.step(time_s=time_s)
         self.q_joints_target[:] = q[FREE_NQ:]
+        if self.gravity is not None:
+            if sample.swing_foot >= 0:
+                share = (0.0, 1.0) if sample.swing_foot == 0 else (1.0, 0.0)
+            else:
+                share = self._load_share(sample, out.zmp_applied_xy_m)
+            tau = self.gravity.torques(q, share)
+            self.q_joints_target += tau / self.gravity.stiffness_nm_per_rad
         return self.q_joints_target
+
+    def _load_share(self, sample: GaitSample, zmp_xy_m: NDArray[np.float64]) -> tuple[float, float]:
+        """Planned (left, right) share of the weight in double support: where the commanded ZMP
+        lies between the feet. Not the measured forces, which would feed back positively."""
+        left = self.plan.footholds[sample.foot_foothold[0]].position_xy_m
+        right = self.plan.footholds[sample.foot_foothold[1]].position_xy_m
+        dx, dy = left[0] - right[0], left[1] - right[1]
+        length2 = dx * dx + dy * dy
+        if length2 <= 0.0:
+            return 0.5, 0.5
+        alpha = ((zmp_xy_m[0] - right[0]) * dx + (zmp_xy_m[1] - right[1]) * dy) / length2
+        alpha = min(max(alpha, 0.0), 1.0)
+        return alpha, 1.0 - alpha
 
     def ik_com_position_m(self) -> NDArray[np.float64]:
         return self.ik.configuration.com_position_in_world

@@ -27,6 +27,9 @@ class ZmpController:
         com_height_m: float,
         period_s: float,
         max_shift_m: float = 0.1,
+        damping_per_s: float = 0.0,
+        leak_per_s2: float = 0.0,
+        reference_filter_s: float = 0.0,
     ) -> None:
         self.gain = gain
         self._k = gain / (mass_kg * com_height_m)
@@ -35,6 +38,12 @@ class ZmpController:
         self.shift_xy_m = np.zeros(2)
         self.shift_vel_xy_m_s = np.zeros(2)
         self.shift_acc_xy_m_s2 = np.zeros(2)
+        self._damping = damping_per_s
+        self._leak = leak_per_s2
+        self._filter_alpha = (
+            1.0 if reference_filter_s <= 0.0 else period_s / (reference_filter_s + period_s)
+        )
+        self.filtered_desired_xy_m: NDArray[np.float64] | None = None
 
     def reset(self) -> None:
         self.shift_xy_m[:] = 0.0
@@ -49,9 +58,16 @@ class ZmpController:
     ) -> NDArray[np.float64]:
         """One control period; returns the CoM-reference shift [m] (world x, y)."""
         k = self._k * force_z_n
+        if self.filtered_desired_xy_m is None:
+            self.filtered_desired_xy_m = np.array(zmp_desired_xy_m, dtype=float)
+        else:
+            self.filtered_desired_xy_m += self._filter_alpha * (
+                zmp_desired_xy_m - self.filtered_desired_xy_m
+            )
         acc = self.shift_acc_xy_m_s2
-        np.subtract(zmp_measured_xy_m, zmp_desired_xy_m, out=acc)
+        np.subtract(zmp_measured_xy_m, self.filtered_desired_xy_m, out=acc)
         acc *= k
+        acc -= self._damping * self.shift_vel_xy_m_s + self._leak * self.shift_xy_m
         # Semi-implicit Euler: velocity first, then position with the new velocity.
         self.shift_vel_xy_m_s += acc * self._dt
         self.shift_xy_m += self.shift_vel_xy_m_s * self._dt

@@ -132,26 +132,45 @@ class VelocityLimit(BoxLimit):
         name: str = "velocity_limit",
     ) -> None:
         joints = _one_dof_joints(model)
+        self.name = name
+        self._joints = joints
         if max_velocity is None:
             limits = np.array([model.velocityLimit[idx_v] for _, _, idx_v in joints])
         else:
-            arr = np.asarray(max_velocity, dtype=float)
-            limits = np.full(len(joints), float(arr)) if arr.ndim == 0 else arr.copy()
-            if limits.shape != (len(joints),):
-                raise IKInputError(
-                    f"VelocityLimit: max_velocity must be a scalar or {len(joints)} values "
-                    f"(one per one-dof joint), got shape {limits.shape}"
-                )
-            if np.any(limits <= 0.0):
-                raise IKInputError(
-                    f"VelocityLimit: max_velocity must be > 0 [rad/s], got {limits.tolist()}"
-                )
+            limits = self._checked(max_velocity)
         keep = np.isfinite(limits) & (limits > 0.0) & (limits < _UNBOUNDED)
-        self.name = name
         self.dofs = np.array([j[2] for j, k in zip(joints, keep, strict=True) if k], dtype=np.int64)
         self.max_velocity = limits[keep]
         self._lower = -self.max_velocity
         self._upper = self.max_velocity.copy()
+
+    def _checked(self, max_velocity: float | Sequence[float] | np.ndarray) -> np.ndarray:
+        n = len(self._joints)
+        arr = np.asarray(max_velocity, dtype=float)
+        limits = np.full(n, float(arr)) if arr.ndim == 0 else arr.copy()
+        if limits.shape != (n,):
+            raise IKInputError(
+                f"VelocityLimit: max_velocity must be a scalar or {n} values "
+                f"(one per one-dof joint), got shape {limits.shape}"
+            )
+        if not np.all(limits > 0.0):
+            raise IKInputError(
+                f"VelocityLimit: max_velocity must be > 0 [rad/s], got {limits.tolist()}"
+            )
+        return limits
+
+    def set_max_velocity(self, max_velocity: float | Sequence[float] | np.ndarray) -> None:
+        """New limits on the same joints (a scalar, or one value per bounded joint) [rad/s]."""
+        arr = np.asarray(max_velocity, dtype=float)
+        limits = np.full(self.dofs.size, float(arr)) if arr.ndim == 0 else arr
+        if limits.shape != self.dofs.shape or not np.all(limits > 0.0):
+            raise IKInputError(
+                f"VelocityLimit.set_max_velocity: need {self.dofs.size} values > 0 [rad/s], "
+                f"got {np.asarray(max_velocity).tolist()}"
+            )
+        self.max_velocity[:] = limits
+        np.negative(limits, out=self._lower)
+        self._upper[:] = limits
 
     def compute_bounds(
         self, configuration: Configuration, dt: float

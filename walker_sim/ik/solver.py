@@ -47,7 +47,19 @@ OSQP_SETTINGS: Mapping[str, Any] = {
     "max_iter": 4000,
     "verbose": False,
 }
-"""Defaults of the persistent OSQP backend (override per key: IKSolver(osqp_settings=...))."""
+"""Defaults of the persistent OSQP backend (override per key: IKSolver(osqp_settings=...)).
+
+Tight tolerances: with OSQP's defaults (1e-3) joint velocities came out up to 2.5 rad/s off on the
+Walker's QPs. Polishing is off: it failed (status -1) on QPs with saturated velocity limits, and
+OSQP 1.1 prints "Polishing not needed" from C on every unconstrained solve. Two Ruiz scaling
+passes instead of ten: the same accuracy here, and scaling is redone on every matrix update."""
+
+QPSOLVERS_OPTIONS: Mapping[str, Mapping[str, Any]] = {
+    "proxqp": {"eps_abs": 1e-9, "eps_rel": 0.0},
+}
+"""Default keyword arguments per qpsolvers backend (tighter than their defaults where needed)."""
+
+_OSQP_SOLVED = int(osqp.SolverStatus.OSQP_SOLVED)
 
 # Infinite bounds are replaced by this for backends that dislike inf (quadprog, OSQP's own cap).
 _BIG = 1e20
@@ -135,7 +147,7 @@ class _PersistentOsqp:
         raw = self._raw
         raw.solve()
         info = raw.info
-        if info.status_val != osqp.SolverStatus.OSQP_SOLVED:
+        if info.status_val != _OSQP_SOLVED:
             return None, _Status(False, str(info.status), info)
         return raw.solution.x, _Status(True, "solved", info)
 
@@ -218,6 +230,11 @@ class IKSolver:
             OSQP, a fresh problem every call), or any name in qpsolvers.available_solvers.
         osqp_settings: Overrides of OSQP_SETTINGS for the persistent OSQP (and osqp-qpsolvers).
         solver_options: Keyword arguments for qpsolvers.solve_problem (other backends).
+        fallback_solver: A qpsolvers backend (an exact active-set one: "daqp") that re-solves a
+            tick on which the primary backend fails; counted in `fallback_count`, the primary's
+            status kept in `last_primary_status`. None (default): the failure raises. OSQP
+            (first-order) fails on saturated problems, with targets far out of reach and many
+            limits active, where an active-set solver does not.
     """
 
     def __init__(
@@ -230,6 +247,7 @@ class IKSolver:
         solver: str = PERSISTENT_OSQP,
         osqp_settings: Mapping[str, Any] | None = None,
         solver_options: Mapping[str, Any] | None = None,
+        fallback_solver: str | None = None,
     ) -> None:
         if dt <= 0.0:
             raise IKInputError(f"IKSolver: dt must be > 0 [s], got {dt}")
@@ -241,8 +259,9 @@ class IKSolver:
         if len(set(names)) != len(names):
             raise IKInputError(f"IKSolver: task names must be unique, got {names}")
         known = (PERSISTENT_OSQP, QPSOLVERS_OSQP, *qpsolvers.available_solvers)
-        if solver not in known:
-            raise IKInputError(f"IKSolver: unknown solver {solver!r}; installed: {list(known)}")
+        for name in (solver, fallback_solver):
+            if name is not None and name not in known:
+                raise IKInputError(f"IKSolver: unknown solver {name!r}; installed: {list(known)}")
         nv = model.nv
         self.model = model
         self.tasks = list(tasks)
@@ -264,6 +283,9 @@ class IKSolver:
         self._velocity = np.zeros(m_t)
         self._cost = np.zeros(m_t)
         self._cost_gain = np.zeros(m_t)
+        self._clamp = np.full(m_t, np.inf)
+        self._neg_clamp = np.full(m_t, -np.inf)
+        self._clamped = False
         self._revisions: list[int] = [-1] * len(self.tasks)
         self._moving = [False] * len(self.tasks)
         self._cost_cols = [np.zeros((t.dim, 1)) for t in self.tasks]
@@ -324,17 +346,27 @@ class IKSolver:
         if solver == PERSISTENT_OSQP:
             self._backend = _PersistentOsqp(nv, pattern, settings)
         elif solver == QPSOLVERS_OSQP:
-            options = {k: v for k, v in settings.items() if k != "warm_starting"}
+            # A fresh problem every call: no warm start, so the default ten scaling passes.
+            options = {k: v for k, v in settings.items() if k not in ("warm_starting", "scaling")}
             self._backend = _Qpsolvers("osqp", nv, box_dofs, {**options, **(solver_options or {})})
         else:
-            self._backend = _Qpsolvers(solver, nv, box_dofs, dict(solver_options or {}))
+            options = {**QPSOLVERS_OPTIONS.get(solver, {}), **(solver_options or {})}
+            self._backend = _Qpsolvers(solver, nv, box_dofs, options)
+        self.fallback_solver = fallback_solver
+        self._fallback = (
+            _Qpsolvers(fallback_solver, nv, box_dofs, QPSOLVERS_OPTIONS.get(fallback_solver, {}))
+            if fallback_solver is not None
+            else None
+        )
+        self.fallback_count = 0  # ticks the primary backend failed and the fallback solved
+        self.last_primary_status = ""  # the primary backend's status on the last solve
         self.timing = IKTiming()
 
     def assemble(self, configuration: Configuration) -> None:
         """Fill P, q, A, l, u at `configuration` (whose kinematics must be up to date)."""
         inv_dt = 1.0 / self.dt
         revisions, moving = self._revisions, self._moving
-        any_moving = False
+        any_moving = changed = False
         cost_cols = self._cost_cols
         for i, task, sl, jw, error_rows in self._task_rows:
             error, jac = task.compute_error_and_jacobian(configuration)
@@ -342,6 +374,8 @@ class IKSolver:
                 revisions[i] = task.revision
                 self._cost[sl] = task.cost
                 self._cost_gain[sl] = task.cost * (task.gain * inv_dt)
+                self._clamp[sl] = task.max_feedback_error
+                changed = True
                 cost_cols[i] = task.cost.reshape(-1, 1).copy()
             np.multiply(jac, cost_cols[i], out=jw)
             error_rows[:] = error
@@ -351,7 +385,12 @@ class IKSolver:
             elif moving[i]:
                 self._velocity[sl] = 0.0
                 moving[i] = False
-        # rw = -c (e_ff - gain e / dt), negated so that q = Jw^T rw with no extra pass
+        # rw = -c (e_ff - gain sat(e) / dt), negated so that q = Jw^T rw with no extra pass
+        if changed:
+            np.negative(self._clamp, out=self._neg_clamp)
+            self._clamped = bool(np.isfinite(self._clamp).any())
+        if self._clamped:
+            np.clip(self._error, self._neg_clamp, self._clamp, out=self._error)
         np.multiply(self._error, self._cost_gain, out=self._rw)
         if any_moving:
             self._rw -= self._cost * self._velocity
@@ -422,6 +461,14 @@ class IKSolver:
         v, status = self._backend.solve(
             self._P, self._q, self._A, self._l, self._u, bool(self._linear_rows)
         )
+        self.last_primary_status = status.status
+        if (v is None or not status.ok) and self._fallback is not None:
+            v, fallback_status = self._fallback.solve(
+                self._P, self._q, self._A, self._l, self._u, True
+            )
+            if v is not None and fallback_status.ok:
+                self.fallback_count += 1
+                status = fallback_status
         t2 = time.perf_counter()
         if v is None or not status.ok:
             self._fail(configuration, time_s, t2 - t1, status.status, status.result, "")

@@ -5,10 +5,11 @@ Sign and units, common to every task:
 - e(q) is "current minus target", in the task's stated frame and units (m, rad).
 - J(q) = de/dv with v the Pinocchio tangent velocity (free flyer in the base frame), so that
   e(q (+) v dt) = e(q) + J v dt + O(dt^2).
-- The solver asks each task for the task-space velocity J v = e_ff - gain * e / dt, where e_ff is
-  the target's own rate (feed-forward, zero unless set) and gain in (0, 1] is the fraction of the
-  error removed in one tick. It does so in the least-squares sense, weighted by `cost`:
-  1/2 || diag(cost) (J v - e_ff + gain e / dt) ||^2.
+- The solver asks each task for the task-space velocity J v = e_ff - gain * sat(e) / dt, where
+  e_ff is the target's own rate (feed-forward, zero unless set), gain in (0, 1] is the fraction of
+  the error removed in one tick and sat clamps each coordinate to +-max_feedback_error (infinite
+  unless set). It does so in the least-squares sense, weighted by `cost`:
+  1/2 || diag(cost) (J v - e_ff + gain sat(e) / dt) ||^2.
 """
 
 from __future__ import annotations
@@ -47,13 +48,34 @@ class Task(abc.ABC):
     def __init__(self, name: str, dim: int, cost: np.ndarray, gain: float) -> None:
         self.name = name
         self.dim = dim
-        self.revision = 0  # bumped whenever cost or gain change, so the solver re-reads them
+        self.revision = 0  # bumped whenever cost, gain or clamp change: the solver re-reads them
         self._cost = np.zeros(dim)
         self._gain = 1.0
         self.set_cost(cost)
         self.gain = gain
         self.target_velocity = np.zeros(dim)
         self.has_target_velocity = False  # set by the set_target methods that take a velocity
+        self._max_feedback_error = np.full(dim, np.inf)
+
+    @property
+    def max_feedback_error(self) -> np.ndarray:
+        """Per-coordinate clamp on the error fed back, |e_i| <= max [error units] (read-only)."""
+        return self._max_feedback_error
+
+    def set_max_feedback_error(self, max_error: float | Sequence[float] | np.ndarray) -> None:
+        """Clamp the fed-back error (Buss and Kim's clamped IK): a target far out of reach then
+        asks for at most gain * max / dt per coordinate instead of an unbounded velocity, which
+        keeps the QP well scaled. Errors below the clamp are unaffected."""
+        arr = np.asarray(max_error, dtype=float)
+        arr = np.full(self.dim, float(arr)) if arr.ndim == 0 else arr.copy()
+        if arr.shape != (self.dim,) or not np.all(arr > 0.0):
+            raise IKInputError(
+                f"task {self.name!r}: max feedback error must be a scalar or {self.dim} values "
+                f"> 0, got {np.asarray(max_error).tolist()}"
+            )
+        arr.flags.writeable = False
+        self._max_feedback_error = arr
+        self.revision += 1
 
     @property
     def cost(self) -> np.ndarray:

@@ -46,6 +46,15 @@ class WalkerIKParams(BaseModel):
     limit_gain: float = Field(
         default=0.5, gt=0.0, le=1.0, description="position-limit approach gain"
     )
+    max_position_error_m: float = Field(
+        default=2e-3, gt=0.0, description="CoM/foot error fed back per tick, clamped [m]"
+    )
+    max_orientation_error_rad: float = Field(
+        default=2e-2, gt=0.0, description="orientation error fed back per tick, clamped [rad]"
+    )
+    max_posture_error_rad: float = Field(
+        default=0.2, gt=0.0, description="posture error fed back per tick, clamped [rad]"
+    )
     limit_margin_rad: float = Field(
         default=0.01, ge=0.0, description="kept from each joint limit [rad]"
     )
@@ -75,11 +84,14 @@ def make_walker_ik(
     params: WalkerIKParams | None = None,
     mode: IntegrationMode | str = IntegrationMode.REFERENCE,
     solver: str = PERSISTENT_OSQP,
+    fallback_solver: str | None = "daqp",
 ) -> tuple[WholeBodyIK, WalkerTasks]:
     """The Walker IK started at q0_pin (Pinocchio order), every target set to hold that pose.
 
     Tasks: CoM (world), both soles (6D, world-aligned), pelvis orientation (world), posture (every
     joint, towards q0). Limits: joint ranges with a margin, and |v| <= max_joint_velocity_rad_s.
+    A tick the primary backend cannot solve is re-solved by `fallback_solver` (counted in
+    ik.solver.fallback_count); None makes it raise IKSolveError instead.
     """
     p = params if params is not None else WalkerIKParams()
     model = walker.pin_model
@@ -119,7 +131,15 @@ def make_walker_ik(
         damping=p.damping,
         solver=solver,
         q0=q0_pin,
+        fallback_solver=fallback_solver if fallback_solver != solver else None,
     )
+    tasks.com.set_max_feedback_error(p.max_position_error_m)
+    for foot in tasks.feet:
+        foot.set_max_feedback_error(
+            [p.max_position_error_m] * 3 + [p.max_orientation_error_rad] * 3
+        )
+    tasks.pelvis.set_max_feedback_error(p.max_orientation_error_rad)
+    tasks.posture.set_max_feedback_error(p.max_posture_error_rad)
     for task in tasks.all():
         task.set_target_from_configuration(ik.configuration)
     return ik, tasks

@@ -51,7 +51,8 @@ class WholeBodyIK:
 
     Args:
         model: Pinocchio model with a free-flyer root.
-        tasks, limits, dt, damping, solver, osqp_settings, solver_options: see IKSolver.
+        tasks, limits, dt, damping, solver, osqp_settings, solver_options, fallback_solver: see
+            IKSolver.
         mode: IntegrationMode (or its value, "reference" / "measured").
         q0: Initial configuration (Pinocchio order, quaternion x, y, z, w); default neutral.
     """
@@ -68,6 +69,7 @@ class WholeBodyIK:
         osqp_settings: Mapping[str, Any] | None = None,
         solver_options: Mapping[str, Any] | None = None,
         q0: np.ndarray | None = None,
+        fallback_solver: str | None = None,
     ) -> None:
         try:
             self.mode = IntegrationMode(mode)
@@ -79,7 +81,15 @@ class WholeBodyIK:
         self.model = model
         self.dt = float(dt)
         self.solver = IKSolver(
-            model, tasks, limits, dt, damping, solver, osqp_settings, solver_options
+            model,
+            tasks,
+            limits,
+            dt,
+            damping,
+            solver,
+            osqp_settings,
+            solver_options,
+            fallback_solver,
         )
         self.configuration = Configuration(model, q0)
         self.velocity = np.zeros(model.nv)

@@ -44,6 +44,8 @@ XY = tuple[float, float]
 LAW_KINDS: tuple[LawKind, ...] = ("cps", "cpt", "ecps", "ecpt", "open_loop")
 #: CPT horizon as a fraction of T_step (Sec. IV.B: dT = 0.05 T_step).
 CPT_DEFAULT_STEP_FRACTION = 0.05
+#: Times this close to a virtual step boundary count as its start [s].
+_BOUNDARY_TOL_S = 1e-9
 #: Shortest horizon used when a step's time left reaches zero [s] (keeps the gain finite).
 MIN_HORIZON_S = 1e-9
 
@@ -157,6 +159,8 @@ def law_step_time_s(segment: Segment, time_in_segment_s: float) -> tuple[float, 
     """
     if segment.virtual_steps:
         t = math.fmod(time_in_segment_s, segment.law_period_s)
+        if segment.law_period_s - t < _BOUNDARY_TOL_S:  # float time just before a virtual step
+            t = 0.0
         return t, segment.law_period_s - t
     return time_in_segment_s, segment.law_period_s - time_in_segment_s
 

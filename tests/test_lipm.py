@@ -67,7 +67,9 @@ def test_one_tick_map_matches_closed_form_and_cp_dynamics() -> None:
 
 
 def test_omega_rejects_bad_height() -> None:
-    with pytest.raises(InputError, match=r"com_height_m must be a positive finite number, got -1\.0"):
+    with pytest.raises(
+        InputError, match=r"com_height_m must be a positive finite number, got -1\.0"
+    ):
         lipm_omega_per_s(-1.0)
 
 
@@ -148,7 +150,9 @@ def test_exact_laws_are_translation_invariant(kind: str) -> None:
     assert a.series is not None and b.series is not None
     shift = np.array([10.0, 0.0])
     np.testing.assert_allclose(b.series.cp_xy_m - shift, a.series.cp_xy_m, atol=1e-9)
-    np.testing.assert_allclose(b.zmp_offset_integral_xy_m_s, a.zmp_offset_integral_xy_m_s, atol=1e-9)
+    np.testing.assert_allclose(
+        b.zmp_offset_integral_xy_m_s, a.zmp_offset_integral_xy_m_s, atol=1e-9
+    )
     assert (a.captured[0], a.fell[0]) == (b.captured[0], b.fell[0])
 
 
@@ -185,6 +189,9 @@ def test_push_start_time_and_bad_inputs() -> None:
         LipmParams(mass_kg=-1.0)
     with pytest.raises(InputError, match=r"inconsistent batch sizes"):
         simulate(
-            GaitParams(), LipmParams(), [LawSpec("cps")] * 3, LawSpec("cps"),
+            GaitParams(),
+            LipmParams(),
+            [LawSpec("cps")] * 3,
+            LawSpec("cps"),
             [LipmPush(np.zeros((2, 2)), 0.2, 2.56)],
         )

@@ -40,6 +40,7 @@ class BackendBench:
     total: PhaseStats
     max_velocity_deviation_rad_s: float  # max |v - v_ref| over the run, v_ref from `reference`
     reference: str
+    fallback_ticks: int  # ticks the backend failed and daqp re-solved (then not a pure timing)
 
 
 def default_backends() -> list[str]:
@@ -118,6 +119,7 @@ def bench_backend(
         total=_stats(tot),
         max_velocity_deviation_rad_s=deviation,
         reference=reference if ref is not None and reference is not None else "",
+        fallback_ticks=ik.solver.fallback_count,
     )
 
 

@@ -20,6 +20,7 @@ wrong on these problems.
 from __future__ import annotations
 
 import time
+import warnings
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any, NoReturn
@@ -194,8 +195,16 @@ class _Qpsolvers:
             has_up, has_lo = np.isfinite(up), np.isfinite(lo)
             G = np.vstack([g_rows[has_up], -g_rows[has_lo]])
             h = np.concatenate([up[has_up], -lo[has_lo]])
-        problem = qpsolvers.Problem(P, q, G, h, lb=self._lb, ub=self._ub)
-        solution = qpsolvers.solve_problem(problem, solver=self.name, **self.options)
+        if self.name == "osqp":  # OSQP takes sparse matrices; qpsolvers would convert and warn
+            P_in: Any = sp.csc_matrix(P)
+            G_in: Any = sp.csc_matrix(G) if G is not None else None
+        else:
+            P_in, G_in = P, G
+        problem = qpsolvers.Problem(P_in, q, G_in, h, lb=self._lb, ub=self._ub)
+        with warnings.catch_warnings():
+            # qpsolvers calls OSQP.solve() without raise_error, which OSQP 1.x warns about
+            warnings.simplefilter("ignore", PendingDeprecationWarning)
+            solution = qpsolvers.solve_problem(problem, solver=self.name, **self.options)
         if not solution.found or solution.x is None or not np.all(np.isfinite(solution.x)):
             return None, _Status(False, "not_found", solution)
         return solution.x, _Status(True, "solved", solution)

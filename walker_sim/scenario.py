@@ -102,12 +102,8 @@ class ControllerConfig(StrictModel):
     lateral: LawConfig = LawConfig(law="ecps")
     zmp_gain: Annotated[float, Field(ge=0.0, le=1000.0, allow_inf_nan=False)] = 1.0
     """k_f m of the position-based ZMP control, eq. (9) (full-body model only)."""
-    zmp_damping_per_s: Annotated[float, Field(ge=0.0, le=1000.0, allow_inf_nan=False)] = 0.0
-    """Damping of the eq. (9) CoM shift: ẍ_d gets −D ẋ_d (not in the paper)."""
-    zmp_leak_per_s2: Annotated[float, Field(ge=0.0, le=10000.0, allow_inf_nan=False)] = 0.0
-    """Leak of the eq. (9) CoM shift back to the plan: ẍ_d gets −L x_d (not in the paper)."""
-    zmp_reference_filter_s: Annotated[float, Field(ge=0.0, le=1.0, allow_inf_nan=False)] = 0.0
-    """First-order filter on the desired ZMP the inner loop tracks (0: none)."""
+    zmp_damping_per_s: Annotated[float, Field(ge=0.0, le=1000.0, allow_inf_nan=False)] = 8.0
+    """Damping D of the eq. (9) CoM shift, ẍ_d gets −D ẋ_d (our addition; see zmp_control)."""
 
 
 class LipmConfig(StrictModel):

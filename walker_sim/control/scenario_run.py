@@ -155,6 +155,11 @@ class WalkerRun:
         mujoco.mj_forward(self.model, self.data)
         qpos0 = self.data.qpos.copy()
         self.com_height_m = float(self.data.subtree_com[robot.pelvis_body_id][2])
+        soles = [self.data.site_xpos[foot.sole_site_id][0:2] for foot in robot.feet]
+        # Where the pelvis sits relative to the mid-feet in the keyframe (it is not over them).
+        self.pelvis_offset_xy_m = self.data.xpos[robot.pelvis_body_id][0:2] - 0.5 * (
+            soles[0] + soles[1]
+        )
         self.omega = lipm_omega_per_s(self.com_height_m, GRAVITY_M_S2)
         self.plan = build_plan(scenario, robot, qpos0, self.omega)
         self.params = WalkingParams(
@@ -167,8 +172,6 @@ class WalkerRun:
             ik_solver=cfg.ik_solver,
             gravity_feedforward=cfg.gravity_feedforward,
             zmp_damping_per_s=scenario.controller.zmp_damping_per_s,
-            zmp_leak_per_s2=scenario.controller.zmp_leak_per_s2,
-            zmp_reference_filter_s=scenario.controller.zmp_reference_filter_s,
         )
         self.controller = WalkingController(
             robot, self.plan, self.params, initial_q_pin(robot, qpos0)
@@ -499,7 +502,8 @@ class WalkerRun:
         mon = self.monitor
         n = max(mon.samples, 1)
         pelvis = self.data.xpos[self.robot.pelvis_body_id]
-        stop_x, stop_y = self.plan.final_rest_xy_m
+        stop_x = self.plan.final_rest_xy_m[0] + float(self.pelvis_offset_xy_m[0])
+        stop_y = self.plan.final_rest_xy_m[1] + float(self.pelvis_offset_xy_m[1])
         final_error = math.hypot(float(pelvis[0]) - stop_x, float(pelvis[1]) - stop_y)
         metrics = {
             "max_cp_error_m": mon.cp_error_max,

@@ -45,9 +45,7 @@ class WalkingParams:
     law_y: LawSpec
     ik_solver: str = "osqp"
     gravity_feedforward: bool = True
-    zmp_damping_per_s: float = 0.0
-    zmp_leak_per_s2: float = 0.0
-    zmp_reference_filter_s: float = 0.0
+    zmp_damping_per_s: float = 8.0
     com_cost: float = 100.0
     foot_cost: float = 1000.0
     pelvis_cost: float = 10.0
@@ -92,8 +90,8 @@ class WalkingController:
             params.com_height_m,
             params.control_period_s,
             damping_per_s=params.zmp_damping_per_s,
-            leak_per_s2=params.zmp_leak_per_s2,
-            reference_filter_s=params.zmp_reference_filter_s,
+            # An open-loop axis is pure playback of the plan: no CP law and no eq. (9) either.
+            active_axes=(params.law_x.kind != "open_loop", params.law_y.kind != "open_loop"),
         )
         model = robot.pin_model
         self.com_task = ComTask(cost=params.com_cost)

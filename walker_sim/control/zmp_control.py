@@ -9,6 +9,11 @@ torque and so a ZMP further forward.
 
 On its own this loop is unstable (the LIPM's ZMP-to-CoM map has an unstable pole); closed with the
 CP law of the outer loop it is stable, since p_d then moves with the CP error (WALKING_NOTES).
+
+Not in the paper: a damping term, ẍ_d = … − D ẋ_d. Without it the double integrator rang at every
+support exchange (the reference ZMP jumps to the new foot, the measured one follows 50-100 ms
+later) and the Walker fell in step 3 or 4 under every law; with D = 8 /s eCPS and eCPT walk.
+An axis whose law is open loop has no ZMP control either (pure playback of the plan).
 """
 
 from __future__ import annotations
@@ -28,8 +33,7 @@ class ZmpController:
         period_s: float,
         max_shift_m: float = 0.1,
         damping_per_s: float = 0.0,
-        leak_per_s2: float = 0.0,
-        reference_filter_s: float = 0.0,
+        active_axes: tuple[bool, bool] = (True, True),
     ) -> None:
         self.gain = gain
         self._k = gain / (mass_kg * com_height_m)
@@ -39,11 +43,7 @@ class ZmpController:
         self.shift_vel_xy_m_s = np.zeros(2)
         self.shift_acc_xy_m_s2 = np.zeros(2)
         self._damping = damping_per_s
-        self._leak = leak_per_s2
-        self._filter_alpha = (
-            1.0 if reference_filter_s <= 0.0 else period_s / (reference_filter_s + period_s)
-        )
-        self.filtered_desired_xy_m: NDArray[np.float64] | None = None
+        self._axis_mask = np.array(active_axes, dtype=float)
 
     def reset(self) -> None:
         self.shift_xy_m[:] = 0.0
@@ -58,16 +58,11 @@ class ZmpController:
     ) -> NDArray[np.float64]:
         """One control period; returns the CoM-reference shift [m] (world x, y)."""
         k = self._k * force_z_n
-        if self.filtered_desired_xy_m is None:
-            self.filtered_desired_xy_m = np.array(zmp_desired_xy_m, dtype=float)
-        else:
-            self.filtered_desired_xy_m += self._filter_alpha * (
-                zmp_desired_xy_m - self.filtered_desired_xy_m
-            )
         acc = self.shift_acc_xy_m_s2
-        np.subtract(zmp_measured_xy_m, self.filtered_desired_xy_m, out=acc)
+        np.subtract(zmp_measured_xy_m, zmp_desired_xy_m, out=acc)
         acc *= k
-        acc -= self._damping * self.shift_vel_xy_m_s + self._leak * self.shift_xy_m
+        acc -= self._damping * self.shift_vel_xy_m_s
+        acc *= self._axis_mask
         # Semi-implicit Euler: velocity first, then position with the new velocity.
         self.shift_vel_xy_m_s += acc * self._dt
         self.shift_xy_m += self.shift_vel_xy_m_s * self._dt

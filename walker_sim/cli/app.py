@@ -3,8 +3,12 @@
 from __future__ import annotations
 
 import importlib
+import os
 
-import typer
+# Headless rendering: set before anything imports MuJoCo's GL bindings.
+os.environ.setdefault("MUJOCO_GL", "egl")
+
+import typer  # noqa: E402
 
 app = typer.Typer(
     name="walker-sim",
@@ -20,6 +24,10 @@ _COMMAND_MODULES = (
     "walker_sim.cli.paper_cmd",
     "walker_sim.cli.model_cmd",
     "walker_sim.cli.ik_cmd",
+    "walker_sim.cli.log_cmd",
+    "walker_sim.cli.plot_cmd",
+    "walker_sim.cli.bench_cmd",
+    "walker_sim.cli.sweep_cmd",
 )
 
 

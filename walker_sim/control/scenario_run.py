@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -32,6 +33,15 @@ from walker_sim.sim.pushes import PushApplier, ScheduledPush, resolve_body
 from walker_sim.sim.scene import Scene, build_scene
 
 GRAVITY_M_S2 = 9.81
+STAGES = (
+    "estimator",
+    "gait_reference",
+    "cp_zmp_control",
+    "ik_kinematics",
+    "ik_solve",
+    "physics",
+    "logging",
+)
 MONITOR_PERIOD_S = 0.01  # metrics are sampled at 100 Hz, whatever the log rate
 
 
@@ -141,7 +151,12 @@ class WalkerRun:
     """One full-body run; `run()` returns the outcome."""
 
     def __init__(
-        self, scenario: Scenario, robot: WalkerModel, scene: Scene, recorder: Recorder | None
+        self,
+        scenario: Scenario,
+        robot: WalkerModel,
+        scene: Scene,
+        recorder: Recorder | None,
+        profile: bool = False,
     ) -> None:
         self.scenario = scenario
         self.robot = robot
@@ -210,6 +225,11 @@ class WalkerRun:
         self._last_anchor = anchor
         self._last_contact = [True, True]
         self.monitor = _Monitor()
+        self.profile = profile
+        self.controller.timed = profile
+        # Per-tick seconds in each of STAGES (profile runs only).
+        self.stage_s = np.zeros((self.n_ticks, len(STAGES)) if profile else (0, len(STAGES)))
+        self.ticks_run = 0
         if recorder is not None:
             self._register_channels(recorder)
 
@@ -392,8 +412,11 @@ class WalkerRun:
         truth = self.truth.estimate
         last_segment = -1
         t_s = 0.0
+        profile = self.profile
+        clock = time.perf_counter
         for tick in range(self.n_ticks):
             t_s = tick * self.control_period_s
+            c0 = clock() if profile else 0.0
             est = estimator.update(data)
             if (
                 self.use_truth
@@ -402,6 +425,7 @@ class WalkerRun:
             ):
                 self.truth.update(model, data)
             state = truth if self.use_truth else est
+            c1 = clock() if profile else 0.0
             try:
                 q_target = controller.tick(t_s, state)
             except IKError as exc:
@@ -426,15 +450,24 @@ class WalkerRun:
             robot.ctrl_from_q_joints(q_target, out=data.ctrl)
             if tick % self.monitor_every == 0:
                 self._monitor(truth)
+            c2 = clock() if profile else 0.0
             if self.recorder is not None and tick % self.log_every == 0:
                 if not (np.all(np.isfinite(data.qpos)) and np.all(np.isfinite(est.com_m))):
                     break
                 self._log(self.recorder, seconds_to_ns(t_s), est, truth)
+            c3 = clock() if profile else 0.0
             for sub in range(self.substeps):
                 t_phys = t_s + sub * self.model.opt.timestep
                 for what, push in self.pushes.apply(data, t_phys):
                     self._push_event(t_phys, what, push)
                 mujoco.mj_step(model, data)
+            if profile:
+                row = self.stage_s[tick]
+                row[0] = c1 - c0
+                row[1:5] = controller.stage_s
+                row[5] = clock() - c3
+                row[6] = c3 - c2
+            self.ticks_run = tick + 1
             if not np.all(np.isfinite(data.qpos)):
                 self._event(t_s, "diverged", "non-finite simulator state", "error")
                 raise SimulationDiverged(

@@ -11,6 +11,7 @@ upstream, as the CoM target shift of eq. (9) driven by the CP law's desired ZMP.
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass
 
 import numpy as np
@@ -126,6 +127,10 @@ class WalkingController:
         self._zero6 = np.zeros(6)
         self.q_joints_target = np.zeros(robot.n_joints)
         self.gravity = GravityFeedforward(robot) if params.gravity_feedforward else None
+        # Seconds spent this tick in: gait reference, CP law + projection + eq. (9), IK
+        # kinematics, IK QP assembly + solve (filled only when `timed` is set).
+        self.timed = False
+        self.stage_s = np.zeros(4)
 
     @property
     def sample(self) -> GaitSample:
@@ -161,7 +166,9 @@ class WalkingController:
     def tick(self, time_s: float, est: StateEstimate) -> NDArray[np.float64]:
         """Joint position targets [rad] (q_joints order) for this tick; a live buffer."""
         params, out = self.params, self.output
+        t0 = time.perf_counter() if self.timed else 0.0
         sample = self.reference.update(time_s)
+        t1 = time.perf_counter() if self.timed else 0.0
         segment = self.plan.segments[sample.segment_index]
         tau = sample.time_in_segment_s
 
@@ -220,6 +227,7 @@ class WalkingController:
                 rotation[:] = _yaw_rotation(hold.yaw_rad)
                 task.set_target_pose(self._foot_position, rotation, self._zero6)
 
+        t2 = time.perf_counter() if self.timed else 0.0
         q = self.ik.step(time_s=time_s)
         self.q_joints_target[:] = q[FREE_NQ:]
         if self.gravity is not None:
@@ -229,6 +237,14 @@ class WalkingController:
                 share = self._load_share(sample, out.zmp_applied_xy_m)
             tau = self.gravity.torques(q, share)
             self.q_joints_target += tau / self.gravity.stiffness_nm_per_rad
+        if self.timed:
+            t3 = time.perf_counter()
+            timing = self.ik.timing
+            solve = timing.assembly_s + timing.solve_s
+            self.stage_s[0] = t1 - t0
+            self.stage_s[1] = t2 - t1
+            self.stage_s[3] = solve
+            self.stage_s[2] = (t3 - t2) - solve  # kinematics, integration, gravity feedforward
         return self.q_joints_target
 
     def _load_share(self, sample: GaitSample, zmp_xy_m: NDArray[np.float64]) -> tuple[float, float]:

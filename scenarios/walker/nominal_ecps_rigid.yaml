@@ -10,11 +10,10 @@ gait:
   final_stand_s: 3.0
   swing_height_m: 0.05
 controller:
-  sagittal: {law: cps}
-  lateral: {law: cps}
+  sagittal: {law: ecps}
+  lateral: {law: ecpt}
   zmp_gain: 1.0
 walker:
   ground: {kind: rigid}
-  ik_solver: daqp
 expect:
   fall: false

@@ -39,6 +39,7 @@ def test_demo_tracks_within_bounds_and_stands(tmp_path: Path) -> None:
     assert result.max_foot_orientation_error_rad <= 0.01
     assert result.max_pelvis_orientation_error_rad <= 0.01
     assert result.fallback_ticks == 0
+    assert result.max_sim_swing_sole_height_m > 0.03  # the servos lifted the foot clear
     assert tracking_ok(result)
     stamps, rows = read_json_series(log, TRACKING_TOPIC)
     assert len(stamps) == result.ticks

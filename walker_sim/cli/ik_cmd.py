@@ -54,7 +54,8 @@ def register(app: typer.Typer) -> None:
         typer.echo(f"  pelvis orientation {result.max_pelvis_orientation_error_rad:.2e} rad")
         typer.echo(
             "simulated CoM vs target, horizontal: max "
-            f"{result.max_sim_com_deviation_m * 1e3:.1f} mm"
+            f"{result.max_sim_com_deviation_m * 1e3:.1f} mm; simulated swing sole up to "
+            f"{result.max_sim_swing_sole_height_m * 1e3:.1f} mm"
         )
         typer.echo(
             f"IK tick: median {result.ik_median_us:.0f} us, p95 {result.ik_p95_us:.0f} us; "

@@ -58,6 +58,7 @@ class DemoResult:
     max_foot_orientation_error_rad: float
     max_pelvis_orientation_error_rad: float
     max_sim_com_deviation_m: float  # simulated CoM vs its target, horizontal [m] (servo tracking)
+    max_sim_swing_sole_height_m: float  # highest simulated right sole centre [m] (lift realised)
     fell: bool
     fall_reason: str
     fallback_ticks: int
@@ -179,6 +180,7 @@ def run_ik_demo(
     worst = np.zeros(5)
     tick_times = np.zeros(ticks)
     fall_reason = ""
+    max_sole_z = -math.inf
     with contextlib.ExitStack() as stack:
         recorder = (
             stack.enter_context(Recorder(out, {"command": "ik demo"})) if out is not None else None
@@ -201,6 +203,7 @@ def run_ik_demo(
                         "sim_com_y_m": "number",
                         "sim_com_z_m": "number",
                         "right_foot_target_z_m": "number",
+                        "sim_right_sole_z_m": "number",
                     }
                 ),
             )
@@ -240,6 +243,8 @@ def run_ik_demo(
             np.maximum(worst, errors, out=worst)
             sim_com = data.subtree_com[walker.pelvis_body_id]
             worst[4] = max(worst[4], float(np.linalg.norm(sim_com[:2] - com_target[:2])))
+            sim_sole = data.site_xpos[walker.right_foot.sole_site_id]
+            max_sole_z = max(max_sole_z, float(sim_sole[2]))
 
             if recorder is not None:
                 t_ns = seconds_to_ns(t)
@@ -260,6 +265,7 @@ def run_ik_demo(
                         "sim_com_y_m": float(sim_com[1]),
                         "sim_com_z_m": float(sim_com[2]),
                         "right_foot_target_z_m": float(right_p0[2] + foot_off[2]),
+                        "sim_right_sole_z_m": float(sim_sole[2]),
                     },
                 )
                 timing = ik.timing
@@ -290,6 +296,7 @@ def run_ik_demo(
             max_foot_orientation_error_rad=float(worst[2]),
             max_pelvis_orientation_error_rad=float(worst[3]),
             max_sim_com_deviation_m=float(worst[4]),
+            max_sim_swing_sole_height_m=max_sole_z,
             fell=bool(fall_reason),
             fall_reason=fall_reason,
             fallback_ticks=ik.solver.fallback_count,

@@ -102,17 +102,27 @@ class ConfigurationLimit(BoxLimit):
         self.q_min = np.array([r[2] for r in rows])
         self.q_max = np.array([r[3] for r in rows])
         self._q = np.zeros(len(rows))
+        contiguous = self.idx_q.size > 0 and np.array_equal(
+            self.idx_q, np.arange(self.idx_q[0], self.idx_q[0] + self.idx_q.size)
+        )
+        self._q_slice = (
+            slice(int(self.idx_q[0]), int(self.idx_q[0]) + self.idx_q.size) if contiguous else None
+        )
         self._lower = np.zeros(len(rows))
         self._upper = np.zeros(len(rows))
 
     def compute_bounds(
         self, configuration: Configuration, dt: float
     ) -> tuple[np.ndarray, np.ndarray]:
-        np.take(configuration.q, self.idx_q, out=self._q, mode="clip")
+        if self._q_slice is not None:
+            q = configuration.q[self._q_slice]
+        else:
+            q = self._q
+            np.take(configuration.q, self.idx_q, out=q, mode="clip")
         scale = self.gain / dt
-        np.subtract(self.q_min, self._q, out=self._lower)
+        np.subtract(self.q_min, q, out=self._lower)
         self._lower *= scale
-        np.subtract(self.q_max, self._q, out=self._upper)
+        np.subtract(self.q_max, q, out=self._upper)
         self._upper *= scale
         return self._lower, self._upper
 

@@ -37,6 +37,16 @@ class PostureTask(Task):
         self._jacobian = np.zeros((self.dim, model.nv))
         self._jacobian[np.arange(self.dim), self.dofs] = 1.0
         self._error = np.zeros(self.dim)
+        # When every regulated joint is a plain one-dof joint stored contiguously (one free flyer
+        # then revolute joints), q (-) q* on them is a slice subtraction.
+        idx_q = np.array(
+            [model.joints[j].idx_q for j in range(1, model.njoints) if model.joints[j].nv == 1]
+        )
+        one_dof = all(
+            model.joints[j].nq == 1 for j in range(1, model.njoints) if model.joints[j].nv == 1
+        )
+        contiguous = one_dof and np.array_equal(idx_q, np.arange(idx_q[0], idx_q[0] + idx_q.size))
+        self._q_slice = slice(int(idx_q[0]), int(idx_q[0]) + idx_q.size) if contiguous else None
 
     def set_target(self, q_target: np.ndarray) -> None:
         """Set the reference configuration (full nq vector, Pinocchio order; copied)."""
@@ -55,7 +65,11 @@ class PostureTask(Task):
     def compute_error(self, configuration: Configuration) -> np.ndarray:
         if not self._has_target:
             raise TargetNotSetError(f"PostureTask {self.name!r}: set_target() was never called")
-        self._error[:] = pin.difference(self.model, self.target_q, configuration.q)[self.dofs]
+        if self._q_slice is not None:
+            sl = self._q_slice
+            np.subtract(configuration.q[sl], self.target_q[sl], out=self._error)
+        else:
+            self._error[:] = pin.difference(self.model, self.target_q, configuration.q)[self.dofs]
         return self._error
 
     def compute_jacobian(self, configuration: Configuration) -> np.ndarray:

@@ -6,15 +6,16 @@ The QP on the tangent velocity v [Pinocchio tangent units: m/s, rad/s; free flye
     s.t.   lb <= v[box_dofs] <= ub          (every BoxLimit, intersected)
            l_k <= G_k v <= u_k              (every LinearLimit)
 
-with r_k = e_ff,k - gain_k e_k / dt the task-space velocity each task asks for (see task.py). In the
-standard form 1/2 v^T P v + q^T v, s.t. l <= A v <= u: P = Jw^T Jw + damping I, q = -Jw^T rw, with
-Jw, rw the cost-weighted stack of every task, and A = [E_box; G].
+with r_k = e_ff,k - gain_k sat(e_k) / dt the task-space velocity each task asks for (task.py).
+In the standard form 1/2 v^T P v + q^T v, s.t. l <= A v <= u: P = Jw^T Jw + damping I and
+q = -Jw^T rw, with Jw, rw the cost-weighted stack of every task, and A = [E_box; G].
 
 The default backend keeps one OSQP solver for the life of the IKSolver: set up once with the full
 upper triangle of P (dense over nv) and the fixed pattern of A, then per tick only the numerical
 data are replaced in place and the solve is warm-started from the previous tick. Tolerances are
-tight and solution polishing is on, because OSQP's defaults (1e-3) leave joint velocities visibly
-wrong on these problems.
+tight (see OSQP_SETTINGS): OSQP's defaults (1e-3) left joint velocities up to 2.5 rad/s off on
+the Walker's QPs. A tick OSQP cannot solve (saturated problems: targets far out of reach, many
+limits active) raises IKSolveError, or is re-solved by an optional exact fallback backend.
 """
 
 from __future__ import annotations

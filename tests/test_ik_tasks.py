@@ -146,3 +146,16 @@ def test_bad_gain_and_cost_messages(walker_model: pin.Model) -> None:
     with pytest.raises(IKInputError) as info:
         PostureTask(walker_model, cost=-1.0)
     assert str(info.value) == f"task 'posture': costs must be finite and >= 0, got {[-1.0] * 18}"
+
+
+def test_posture_error_slice_path_matches_manifold_difference(walker_model: pin.Model) -> None:
+    """The contiguous-joint shortcut gives pin.difference restricted to the actuated joints."""
+    rng = np.random.default_rng(5)
+    task = PostureTask(walker_model)
+    task.set_target(random_q(walker_model, rng))
+    config = Configuration(walker_model, random_q(walker_model, rng))
+    assert task._q_slice is not None
+    expected = pin.difference(walker_model, task.target_q, config.q)[task.dofs]
+    np.testing.assert_allclose(task.compute_error(config), expected, atol=1e-14)
+    task._q_slice = None
+    np.testing.assert_allclose(task.compute_error(config), expected, atol=1e-14)

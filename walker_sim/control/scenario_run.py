@@ -1,4 +1,4 @@
-"""Running a `model: walker` scenario: MuJoCo physics, the walking controller, pushes, falls, logs."""
+"""Running a `model: walker` scenario: MuJoCo physics, walking control, pushes, falls, logs."""
 
 from __future__ import annotations
 
@@ -12,21 +12,15 @@ import numpy as np
 
 from walker_sim.control.estimator import GroundTruth, KinematicEstimator, StateEstimate
 from walker_sim.control.walking import WalkingController, WalkingParams, initial_q_pin
-from walker_sim.core.capture_point import LawSpec
-from walker_sim.core.footsteps import (
-    Foothold,
-    FootstepPlan,
-    GaitParams,
-    default_footholds,
-    plan_from_footholds,
-)
+from walker_sim.core.footsteps import Foothold, FootstepPlan, default_footholds, plan_from_footholds
 from walker_sim.core.lipm import lipm_omega_per_s
 from walker_sim.errors import IKError, SimulationDiverged
 from walker_sim.logs.recorder import Recorder, object_schema, seconds_to_ns
 from walker_sim.robot import names
 from walker_sim.robot.walker import WalkerModel, load_walker
 from walker_sim.runner import RunOutcome
-from walker_sim.scenario import LawConfig, LoadedScenario, PushStart, Scenario
+from walker_sim.scenario import LoadedScenario, Scenario
+from walker_sim.scenario_convert import gait_params, law_spec, push_start_time_s
 from walker_sim.sim.falls import Fall, FallCriteria, FallDetector
 from walker_sim.sim.ground import ground_preset
 from walker_sim.sim.pushes import PushApplier, ScheduledPush, resolve_body
@@ -43,26 +37,6 @@ STAGES = (
     "logging",
 )
 MONITOR_PERIOD_S = 0.01  # metrics are sampled at 100 Hz, whatever the log rate
-
-
-def law_spec(config: LawConfig) -> LawSpec:
-    return LawSpec(
-        kind=config.law,
-        k=config.k,
-        dt_step_fraction=config.dt_step_fraction,
-        form=config.form,
-        xi0=config.xi0,
-    )
-
-
-def push_start_time_s(start: PushStart, plan: FootstepPlan) -> float:
-    """A push start as a time: given, or step `step` at `phase` of its single support."""
-    if start.time_s is not None:
-        return start.time_s
-    assert start.step is not None and start.phase is not None  # guaranteed by PushStart
-    segment = plan.step_segment(start.step)
-    single_support_s = segment.duration_s - segment.double_support_s
-    return segment.start_time_s + segment.double_support_s + start.phase * single_support_s
 
 
 def _mjcf_path(loaded: LoadedScenario) -> Path | None:
@@ -109,21 +83,8 @@ def _polygon_margin_m(polygon: object, x: float, y: float) -> float:
 def build_plan(
     scenario: Scenario, robot: WalkerModel, qpos0: np.ndarray, omega: float
 ) -> FootstepPlan:
-    g = scenario.gait
     foot_length, foot_width = (2.0 * robot.left_foot.sole_half_size_m).tolist()
-    gait = GaitParams(
-        steps=g.steps,
-        step_length_m=g.step_length_m,
-        step_width_m=g.step_width_m,
-        step_period_s=g.step_period_s,
-        double_support_s=g.double_support_s,
-        initial_double_support_s=g.initial_double_support_s,
-        final_stand_s=g.final_stand_s,
-        first_support=g.first_support,
-        foot_length_m=foot_length,
-        foot_width_m=foot_width,
-        origin_xy_m=g.origin_xy_m,
-    )
+    gait = gait_params(scenario.gait, foot_length, foot_width)
     footholds = list(default_footholds(gait))
     # The walk starts from where the keyframe puts the feet.
     data = mujoco.MjData(robot.mj_model)
@@ -408,7 +369,6 @@ class WalkerRun:
         controller, estimator = self.controller, self.estimator
         fall: Fall | None = None
         ik_error: IKError | None = None
-        mon = self.monitor
         truth = self.truth.estimate
         last_segment = -1
         t_s = 0.0

@@ -90,10 +90,11 @@ def controllable_area_ratio_numeric(
     lo, hi = corners.min(axis=0), corners.max(axis=0)
     margin = 0.1 * (hi - lo) + 1e-9
     lo, hi = lo - margin, hi + margin
-    xs = np.linspace(lo[0], hi[0], samples_per_axis)
-    ys = np.linspace(lo[1], hi[1], samples_per_axis)
+    step = (hi - lo) / samples_per_axis
+    xs = lo[0] + step[0] * (np.arange(samples_per_axis) + 0.5)  # cell centres
+    ys = lo[1] + step[1] * (np.arange(samples_per_axis) + 0.5)
     grid: NDArray[np.float64] = np.stack(np.meshgrid(xs, ys, indexing="ij"), axis=-1)
     zmp = a_xi * grid + a_t * target
     inside = footprint.contains(zmp)
-    cell = (xs[1] - xs[0]) * (ys[1] - ys[0])
+    cell = step[0] * step[1]
     return float(inside.sum() * cell / footprint.area_m2)

@@ -1,1 +1,1 @@
-
+"""The paper's LIPM experiment, its report and plots."""

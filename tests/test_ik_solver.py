@@ -300,3 +300,36 @@ def test_infeasible_linear_constraints_raise_typed_error(
 def test_unknown_solver_is_rejected(walker: WalkerModel) -> None:
     with pytest.raises(IKInputError, match=r"unknown solver 'cvxopt'; installed: \['osqp', "):
         IKSolver(walker.pin_model, [ComTask()], solver="cvxopt")
+
+
+def test_assembled_qp_matches_the_stacked_formula(walker: WalkerModel) -> None:
+    """P = sum J^T C^2 J + damping I, q = -sum J^T C^2 r, r = e_ff - gain sat(e) / dt, after
+    costs, gains, clamps and target velocities change between ticks (the solver caches them)."""
+    model = walker.pin_model
+    rng = np.random.default_rng(21)
+    tasks, limits = _make_problem(model)
+    config = _randomise(model, tasks, limits, rng)
+    solver = IKSolver(model, tasks, limits, dt=1e-3, damping=1e-4, solver=EXACT)
+    solver.assemble(config)
+    for tick in range(4):
+        if tick % 2 == 0:  # new data everywhere
+            config = _randomise(model, tasks, limits, rng)
+            tasks[0].set_max_feedback_error(1e-3 if tick else 1.0)
+            tasks[3].gain = 0.5 + 0.2 * tick
+        else:  # only the configuration moves: the cached weights must still be applied
+            q = config.q.copy()
+            q[7:] += rng.uniform(-0.05, 0.05, model.nq - 7)
+            config = Configuration(model, q)
+        solver.assemble(config)
+        P = 1e-4 * np.eye(model.nv)
+        q = np.zeros(model.nv)
+        for task in tasks:
+            error, jac = (a.copy() for a in task.compute_error_and_jacobian(config))
+            clamped = np.clip(error, -task.max_feedback_error, task.max_feedback_error)
+            r = task.target_velocity - task.gain * clamped / 1e-3
+            w2 = task.cost**2
+            P += jac.T @ (w2[:, None] * jac)
+            q -= jac.T @ (w2 * r)
+        problem = solver.problem()
+        np.testing.assert_allclose(problem.P, P, rtol=1e-12, atol=1e-9)
+        np.testing.assert_allclose(problem.q, q, rtol=1e-12, atol=1e-6)

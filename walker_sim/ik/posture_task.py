@@ -20,6 +20,8 @@ class PostureTask(Task):
     cost it resolves the redundancy the other tasks leave (arms, torso, knee bend).
     """
 
+    jacobian_is_constant = True
+
     def __init__(
         self,
         model: pin.Model,

@@ -387,7 +387,9 @@ class IKSolver:
                 self._clamp[sl] = task.max_feedback_error
                 changed = True
                 cost_cols[i] = task.cost.reshape(-1, 1).copy()
-            np.multiply(jac, cost_cols[i], out=jw)
+                np.multiply(jac, cost_cols[i], out=jw)
+            elif not task.jacobian_is_constant:
+                np.multiply(jac, cost_cols[i], out=jw)
             error_rows[:] = error
             if task.has_target_velocity:
                 self._velocity[sl] = task.target_velocity

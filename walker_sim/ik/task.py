@@ -43,7 +43,11 @@ class Task(abc.ABC):
             much as a 1 cm error with cost 1.
         gain: Fraction of the error removed per tick, in (0, 1].
         target_velocity: Feed-forward rate of the target in error coordinates (e.g. m/s, rad/s).
+        jacobian_is_constant: The Jacobian never changes (a selection, as in PostureTask): the
+            solver weights it again only when the cost changes.
     """
+
+    jacobian_is_constant = False
 
     def __init__(self, name: str, dim: int, cost: np.ndarray, gain: float) -> None:
         self.name = name

@@ -116,16 +116,16 @@ def max_survivable_force(
         else:
             points = int(min(cfg.search_points, math.ceil(span.max() / cfg.resolution_n) + 1))
         grid = lo[idx, None] + span[:, None] * np.linspace(0.0, 1.0, points)[None, :]
-        flat_cases = [cases[i] for i in idx for _ in range(points)]
+        flat_cases = [cases[i] for i in idx.tolist() for _ in range(points)]
         res = _run_cases(cfg, plan, flat_cases, grid.ravel())
         ok = res.captured.reshape(len(idx), points)
-        for row, i in enumerate(idx):
+        for row, i in enumerate(idx.tolist()):
             fails = np.nonzero(~ok[row])[0]
             if fails.size == 0:
                 lo[i] = hi[i] = grid[row, -1]
                 unbounded[i] = True
                 continue
-            f = fails[0]
+            f = int(fails[0])
             if f == 0:
                 zero_fails[i] = first_round
                 lo[i] = hi[i] = grid[row, 0]

@@ -117,7 +117,7 @@ def plot_controllable_region(results: dict[str, Any], path: Path) -> None:
         ax.plot(
             [r["phase"] for r in rows],
             [r["area_ratio"] for r in rows],
-            "o-",
+            marker="o",
             ms=3,
             label=law,
             color=_COLORS.get(rows[0]["controller"], "0.4")

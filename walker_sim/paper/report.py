@@ -371,8 +371,8 @@ def build_report(results: dict[str, Any], plots: list[str]) -> str:
     )
     if plots:
         w("## Plots\n")
-        for p in plots:
-            w(f"![{p}]({p})\n")
+        for name in plots:
+            w(f"![{name}]({name})\n")
     t = results.get("timing_s", {})
     if t:
         w("## Timing\n")

@@ -140,12 +140,14 @@ class _PersistentOsqp:
             self._setup(q)
         else:
             raw = self._raw
-            raw.update_data_vec(q=q, l=self._l, u=self._u)
+            code = raw.update_data_vec(q, self._l, self._u)
             if update_a:
                 np.take(A.reshape(-1), self._a_gather, out=self._ax, mode="clip")
-                raw.update_data_mat(P_x=self._px, P_i=None, A_x=self._ax, A_i=None)
+                code |= raw.update_data_mat(self._px, None, self._ax, None)
             else:
-                raw.update_data_mat(P_x=self._px, P_i=None, A_x=None, A_i=None)
+                code |= raw.update_data_mat(self._px, None, None, None)
+            if code:
+                return None, _Status(False, f"data update failed (OSQP error {code})", None)
         raw = self._raw
         raw.solve()
         info = raw.info

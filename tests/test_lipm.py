@@ -195,3 +195,26 @@ def test_push_start_time_and_bad_inputs() -> None:
             LawSpec("cps"),
             [LipmPush(np.zeros((2, 2)), 0.2, 2.56)],
         )
+
+
+def test_double_support_walk_of_the_robot_follows_the_plan() -> None:
+    """The robot's gait (1.2 s steps with 0.36 s on both feet, hull polygons) on the LIPM."""
+    gait = GaitParams(
+        step_period_s=1.2,
+        double_support_s=0.36,
+        step_length_m=0.25,
+        step_width_m=0.205,
+        foot_length_m=0.2275,
+        foot_width_m=0.17,
+        initial_double_support_s=1.2,
+    )
+    params = LipmParams(com_height_m=0.6)
+    law = LawSpec("ecpt")
+    r = simulate(gait, params, law, law, record=True)
+    assert r.series is not None
+    assert np.abs(r.series.cp_xy_m[0] - r.series.cp_ref_xy_m).max() < 1e-9
+    assert r.captured[0]
+    # A sideways push in the double-support part of step 3 is absorbed on the hull.
+    seg = r.plan.step_segment(3)
+    pushed = simulate(gait, params, law, law, [LipmPush((0.0, 30.0), 0.2, seg.start_time_s)])
+    assert pushed.captured[0] and pushed.max_cp_error_m[0] > 0.01

@@ -306,7 +306,7 @@ def _cached_time_tables(gait: GaitParams, params: LipmParams) -> _TimeTables:
     return _build_time_tables(plan_footsteps(gait, params.omega_per_s), params)
 
 
-@functools.lru_cache(maxsize=64)
+@functools.lru_cache(maxsize=16)
 def _cached_law_tables(
     gait: GaitParams, params: LipmParams, pairs: tuple[tuple[LawSpec, LawSpec], ...]
 ) -> _LawTables:
@@ -677,7 +677,7 @@ def _run(
         zmp_offset_peak_xy_m=pa_peak.T.copy(),
         zmp_offset_integral_xy_m_s=pa_int.T.copy(),
         zmp_desired_offset_peak_xy_m=pd_peak.T.copy(),
-        saturated_time_s=sat_count * h,
+        saturated_time_s=(sat_count * h).astype(np.float64),
         saturation_onset_time_s=np.where(sat_tick >= 0, sat_tick * h, np.nan),
         saturation_onset_segment=np.where(
             sat_tick >= 0, tt.segment_index[np.maximum(sat_tick, 0)], -1

@@ -155,6 +155,11 @@ class _PersistentOsqp:
             return None, _Status(False, str(info.status), info)
         return raw.solution.x, _Status(True, "solved", info)
 
+    def warm_start(self, x: np.ndarray) -> None:
+        """Start the next solve from x, duals zeroed (after a tick another backend solved)."""
+        if self._raw is not None:
+            self._raw.warm_start(x, np.zeros(self.m))
+
     def _setup(self, q: np.ndarray) -> None:
         nv, m = self.nv, self.m
         P = sp.csc_matrix((self._px.copy(), self._p_indices, self._p_indptr), shape=(nv, nv))
@@ -483,6 +488,8 @@ class IKSolver:
             if v is not None and fallback_status.ok:
                 self.fallback_count += 1
                 status = fallback_status
+                if isinstance(self._backend, _PersistentOsqp):
+                    self._backend.warm_start(v)
         t2 = time.perf_counter()
         if v is None or not status.ok:
             self._fail(configuration, time_s, t2 - t1, status.status, status.result, "")

@@ -67,7 +67,8 @@ def test_paper_command_writes_report_plots_and_json(tmp_path: Path) -> None:
     assert t1[("robot", 2)]["xi_es_m"] != pytest.approx(9.8, rel=0.1)
     assert {"controller", "phase", "area_ratio"} <= data["controllable_region"][0].keys()
     cases = {(c["controller"], c["force_n"]) for c in data["paper_cases"]}
-    assert cases == {("cps", 180.0), ("cps", 200.0), ("ecps", 180.0), ("ecps", 200.0)}
+    assert {("cps", 180.0), ("cps", 200.0), ("ecps", 180.0), ("ecps", 200.0)} <= cases
+    assert all(c["reproduced"] in (True, False) and c["evidence"] for c in data["claims"])
     assert (out / "report.md").read_text().startswith("# Tian & Zhao")
     for name in ("thresholds.png", "paper_cases.png", "controllable_region.png", "zmp_effort.png"):
         assert (out / name).stat().st_size > 1000

@@ -52,6 +52,8 @@ class PaperConfig:
     search_points: int = 65
     #: The paper's cases (Sec. IV.A): +x pushes at this onset phase.
     paper_forces_n: tuple[float, ...] = (180.0, 200.0)
+    #: The paper's "small disturbance" (Fig. 10) has no number; this one is below every threshold.
+    small_force_n: float = 30.0
     paper_controllers: tuple[str, ...] = ("cps", "ecps")
     paper_onset_phase: float = 0.2
     #: CP error below which a run counts as back on the plan at a step end [m].
@@ -163,7 +165,8 @@ def _cp_error_at(res: LipmResult, run: int, t_s: float) -> float:
 
 def paper_cases(cfg: PaperConfig, plan: FootstepPlan) -> tuple[list[dict[str, Any]], LipmResult]:
     """The paper's +x pushes (180 N, 200 N) on CPS and eCPS, with the series for the plots."""
-    runs = [(c, f) for f in cfg.paper_forces_n for c in cfg.paper_controllers]
+    forces_n = (cfg.small_force_n, *cfg.paper_forces_n)
+    runs = [(c, f) for f in forces_n for c in cfg.paper_controllers]
     laws = [_law(c) for c, _ in runs]
     forces = np.array([[f, 0.0] for _, f in runs])
     t0 = float(push_start_time_s(plan, cfg.push_step, cfg.paper_onset_phase))
@@ -468,6 +471,8 @@ def _config_json(cfg: PaperConfig, plan: FootstepPlan) -> dict[str, Any]:
         "push_step_start_s": plan.step_segment(cfg.push_step).start_time_s,
         "onset_phases": list(cfg.onset_phases),
         "search_max_n": cfg.search_max_n,
+        "small_force_n": cfg.small_force_n,
+        "paper_forces_n": list(cfg.paper_forces_n),
         "resolution_n": cfg.resolution_n,
         "laws": {
             "cps": "dT = time left in the step; target = planned end-of-step CP",
@@ -504,6 +509,23 @@ def evaluate_claims(results: dict[str, Any]) -> list[dict[str, Any]]:
         except KeyError:
             return None
 
+    small = results["config"]["small_force_n"]
+    cps_s, ecps_s = case("cps", small), case("ecps", small)
+    if cps_s is not None and ecps_s is not None:
+        both = all(
+            c["captured"] and c["recovered_at_end_of_step"] == results["config"]["push_step"]
+            for c in (cps_s, ecps_s)
+        )
+        claims.append(
+            {
+                "claim": f"Small push ({small:g} N here): CPS and eCPS both recover, the CP "
+                "reaching its target at the end of step 3",
+                "reproduced": bool(both),
+                "evidence": f"CPS: {_outcome(cps_s)}; eCPS: {_outcome(ecps_s)} (CP error at the "
+                f"end of step 3: CPS {_f3(cps_s['cp_error_end_step3_m'])} m, eCPS "
+                f"{_f3(ecps_s['cp_error_end_step3_m'])} m)",
+            }
+        )
     cps180, ecps180, cps200, ecps200 = (
         case("cps", 180.0),
         case("ecps", 180.0),
@@ -572,6 +594,35 @@ def evaluate_claims(results: dict[str, Any]) -> list[dict[str, Any]]:
             "cases: " + ", ".join(f"{a}@{p:g}: CPS {c} N vs eCPS {e} N" for a, p, c, e in better),
         }
     )
+    effort = results["zmp_effort"]
+    pairs = []
+    for axis in ("x", "y"):
+        try:
+            a = _find(effort, controller="cps", axis=axis)
+            b = _find(effort, controller="ecps", axis=axis)
+        except KeyError:
+            continue
+        pairs.append((axis, a, b))
+    if pairs:
+        smaller_peak = all(
+            b[f"peak_zmp_offset_{ax}_m"] < a[f"peak_zmp_offset_{ax}_m"] for ax, a, b in pairs
+        )
+        claims.append(
+            {
+                "claim": "For the same push eCP control adjusts the ZMP less than CP control "
+                "(peak offset)",
+                "reproduced": bool(smaller_peak),
+                "evidence": "; ".join(
+                    f"+{ax} {a['force_n']:g} N: peak {b[f'peak_zmp_offset_{ax}_m']:.4f} m (eCPS) "
+                    f"vs {a[f'peak_zmp_offset_{ax}_m']:.4f} m (CPS), integral "
+                    f"{b[f'zmp_offset_integral_{ax}_m_s']:.3f} vs "
+                    f"{a[f'zmp_offset_integral_{ax}_m_s']:.3f} m s"
+                    for ax, a, b in pairs
+                )
+                + ". The time integral is larger for eCPS: its offset is held for the rest of "
+                "the walk",
+            }
+        )
     region = results["controllable_region"]
     cps_end = _find(region, law="cps", phase=1.0)["area_ratio"]
     cps_start = _find(region, law="cps", phase=0.0)["area_ratio"]
@@ -611,9 +662,15 @@ def evaluate_claims(results: dict[str, Any]) -> list[dict[str, Any]]:
     return claims
 
 
+def _f3(v: float | None) -> str:
+    return "—" if v is None else f"{v:.3f}"
+
+
 def _outcome(c: dict[str, Any]) -> str:
     if c["captured"]:
         rec = c["recovered_at_end_of_step"]
+        if rec is None:
+            return "captured, but the CP never came back within 1 cm of the plan at a step end"
         return f"captured; CP back within 1 cm of the plan at the end of step {rec}"
     if c["fell"]:
         return f"fell at {c['fall_time_s']:.3f} s ({c['fall_step']})"

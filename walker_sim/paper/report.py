@@ -155,7 +155,7 @@ def build_report(results: dict[str, Any], plots: list[str]) -> str:
         w("Variants (onset 0.2); `—` = not captured even without a push:\n")
         w(_table(["law", "axis", "onset", "max force [N]"], rows) + "\n")
 
-    w("## (b) The paper's 180 N and 200 N +x cases\n")
+    w("## (b) The paper's 180 N and 200 N +x cases, and a small push (Fig. 10)\n")
     rows = []
     for c in results["paper_cases"]:
         rows.append(
@@ -210,9 +210,10 @@ def build_report(results: dict[str, Any], plots: list[str]) -> str:
     w(
         f"Outcomes: {outcomes}. "
         + (
-            f"Both forces exceed the {bound_x:.1f} N that any ZMP-only law can reject with this "
+            f"The paper's forces exceed the {bound_x:.1f} N that any ZMP-only law can reject "
+            "with this "
             "foot (bound above)."
-            if bound_x is not None and min(c["force_n"] for c in results["paper_cases"]) > bound_x
+            if bound_x is not None and min(cfg["paper_forces_n"]) > bound_x
             else ""
         )
         + "\n"

@@ -1,0 +1,274 @@
+"""Running a sweep: cases on local processes or a Dask cluster, resumable, one table at the end.
+
+Layout of the output folder::
+
+    results.csv        one row per case (see walker_sim.sweep.results), sorted by case id
+    cases/<id>.yaml    each case's scenario: `walker-sim run cases/<id>.yaml` reproduces its row
+    logs/<id>.mcap     with logs=True
+    heatmap_<controller>.png
+
+While the sweep runs, ``results.csv`` grows by one flushed row per finished case; a rerun reuses
+rows whose case id and scenario hash match and runs the rest. Full-body cases go to an
+:class:`Executor`; LIPM cases run in batches of the vectorised simulator in this process (with
+``logs=True`` they run one by one through the executor instead, as only single runs log).
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+from collections.abc import Callable, Iterable, Iterator, Sequence
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Protocol, TypeVar
+
+from walker_sim.errors import InputError, SimulationDiverged, WalkerSimError
+from walker_sim.runner import RunOutcome
+from walker_sim.sweep.cases import SweepCase, expand_cases
+from walker_sim.sweep.results import (
+    RESULTS_FILE,
+    ResultsWriter,
+    Row,
+    case_row,
+    read_rows,
+    write_table,
+)
+from walker_sim.sweep.spec import LoadedSweep
+
+J = TypeVar("J")
+R = TypeVar("R")
+
+
+@dataclass(frozen=True)
+class CaseJob:
+    """What a worker needs to run one case (picklable)."""
+
+    case: SweepCase
+    case_path: str
+    log_path: str | None
+
+
+@dataclass(frozen=True)
+class CaseResult:
+    case_id: str
+    row: Row | None
+    error: str = ""
+    input_error: bool = False
+
+
+def run_case(job: CaseJob) -> CaseResult:
+    """Run one case from its scenario text, exactly as `walker-sim run <case_path>` would."""
+    from walker_sim.runner import run_scenario
+    from walker_sim.scenario import LoadedScenario, parse_scenario
+
+    case = job.case
+    try:
+        scenario = parse_scenario(case.text, job.case_path)
+        loaded = LoadedScenario(scenario=scenario, path=Path(job.case_path), text=case.text)
+        log_path = Path(job.log_path) if job.log_path is not None else None
+        try:
+            outcome, _ = run_scenario(loaded, log_path)
+        except SimulationDiverged as exc:
+            outcome = RunOutcome(
+                name=case.case_id,
+                model=scenario.model,
+                fell=True,
+                fall_reason=f"simulation diverged: {exc}",
+                diverged=True,
+            )
+    except InputError as exc:
+        return CaseResult(case.case_id, None, f"{type(exc).__name__}: {exc}", input_error=True)
+    except WalkerSimError as exc:
+        return CaseResult(case.case_id, None, f"{type(exc).__name__}: {exc}")
+    return CaseResult(case.case_id, case_row(case, outcome))
+
+
+class Executor(Protocol):
+    """Runs `fn` over `jobs` and yields the results as they finish (in any order)."""
+
+    def map_unordered(self, fn: Callable[[J], R], jobs: Sequence[J]) -> Iterator[R]: ...
+
+
+class SerialExecutor:
+    """This process, one case after the other."""
+
+    def map_unordered(self, fn: Callable[[J], R], jobs: Sequence[J]) -> Iterator[R]:
+        for job in jobs:
+            yield fn(job)
+
+
+class ProcessExecutor:
+    """Local worker processes, started by forkserver (no fork of a process holding MuJoCo)."""
+
+    def __init__(self, workers: int, start_method: str = "forkserver") -> None:
+        if workers < 1:
+            raise InputError(f"workers must be >= 1, got {workers}")
+        self.workers = workers
+        self.start_method = start_method
+
+    def map_unordered(self, fn: Callable[[J], R], jobs: Sequence[J]) -> Iterator[R]:
+        context = multiprocessing.get_context(self.start_method)
+        pool = ProcessPoolExecutor(max_workers=self.workers, mp_context=context)
+        try:
+            # A bounded window of submitted jobs: an interrupt cancels little, memory stays flat.
+            pending: set[Future[R]] = set()
+            queue = iter(jobs)
+            for job in queue:
+                pending.add(pool.submit(fn, job))
+                if len(pending) >= 2 * self.workers:
+                    break
+            while pending:
+                done, pending = wait(pending, return_when=FIRST_COMPLETED)
+                for future in done:
+                    yield future.result()
+                    for job in queue:
+                        pending.add(pool.submit(fn, job))
+                        break
+        finally:
+            pool.shutdown(wait=True, cancel_futures=True)
+
+
+class DaskExecutor:
+    """A Dask cluster at `address` (``tcp://host:8786``, or a LocalCluster's address)."""
+
+    def __init__(self, address: str) -> None:
+        self.address = address
+
+    def map_unordered(self, fn: Callable[[J], R], jobs: Sequence[J]) -> Iterator[R]:
+        try:
+            from dask.distributed import Client, as_completed
+        except ImportError as exc:
+            raise InputError(
+                "--dask needs dask.distributed: pip install 'walker-sim[dask]'"
+            ) from exc
+        try:
+            client = Client(self.address, timeout=10)
+        except OSError as exc:
+            raise InputError(
+                f"cannot connect to the Dask scheduler at {self.address}: {exc}"
+            ) from exc
+        try:
+            futures = client.map(fn, list(jobs), pure=False)
+            try:
+                for future in as_completed(futures):
+                    yield future.result()
+            finally:
+                client.cancel(futures)
+        finally:
+            client.close()
+
+
+@dataclass
+class SweepSummary:
+    """What a sweep did."""
+
+    out_dir: Path
+    total: int
+    reused: int = 0
+    ran: int = 0
+    failures: list[tuple[str, str]] = field(default_factory=list)
+    stale_rows: int = 0
+    """Rows of the old table left out of the new one (other grid, or changed scenario text)."""
+    heatmaps: list[Path] = field(default_factory=list)
+
+    @property
+    def results_path(self) -> Path:
+        return self.out_dir / RESULTS_FILE
+
+
+ProgressCallback = Callable[[Row | None, int, int], None]
+"""Called as (row or None for a failed case, cases done, total) after every case."""
+
+
+def _write_cases(cases: Iterable[SweepCase], folder: Path) -> None:
+    folder.mkdir(parents=True, exist_ok=True)
+    for case in cases:
+        path = folder / f"{case.case_id}.yaml"
+        if not path.exists() or path.read_text(encoding="utf-8") != case.text:
+            path.write_text(case.text, encoding="utf-8")
+
+
+def run_sweep(
+    sweep: LoadedSweep,
+    out_dir: Path,
+    executor: Executor | None = None,
+    *,
+    logs: bool = False,
+    progress: ProgressCallback | None = None,
+    heatmaps: bool = True,
+) -> SweepSummary:
+    """Run the cases of `sweep` that `out_dir` lacks, then write the sorted table and heat maps.
+
+    `executor` defaults to this process. Cases that raise an internal error get no row (a rerun
+    retries them) and are listed in the summary; a case whose input is bad stops the sweep.
+    """
+    executor = executor if executor is not None else SerialExecutor()
+    cases = expand_cases(sweep)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    case_dir = out_dir / "cases"
+    _write_cases(cases, case_dir)
+    results_path = out_dir / RESULTS_FILE
+    old_rows = read_rows(results_path)
+    by_id = {c.case_id: c for c in cases}
+    done: dict[str, Row] = {}
+    for row in old_rows:
+        case = by_id.get(row["case_id"])
+        if case is not None and row["scenario_sha256"] == case.text_sha256:
+            done[row["case_id"]] = row
+    summary = SweepSummary(out_dir=out_dir, total=len(cases), reused=len(done))
+    summary.stale_rows = len(old_rows) - len(done)
+    todo = [c for c in cases if c.case_id not in done]
+    count = len(done)
+    if progress is not None:
+        progress(None, count, len(cases))
+    with ResultsWriter(results_path) as writer:
+
+        def record(row: Row) -> None:
+            nonlocal count
+            writer.append(row)
+            done[row["case_id"]] = row
+            summary.ran += 1
+            count += 1
+            if progress is not None:
+                progress(row, count, len(cases))
+
+        if sweep.base.scenario.model == "lipm" and not logs:
+            from walker_sim.sweep.lipm_batch import run_lipm_batches
+
+            for rows in run_lipm_batches(sweep.base.scenario, sweep.controllers, todo):
+                for row in rows:
+                    record(row)
+        else:
+            log_dir = out_dir / "logs"
+            jobs = [
+                CaseJob(
+                    case=c,
+                    case_path=str(case_dir / f"{c.case_id}.yaml"),
+                    log_path=str(log_dir / f"{c.case_id}.mcap") if logs else None,
+                )
+                for c in todo
+            ]
+            results = executor.map_unordered(run_case, jobs)
+            try:
+                for result in results:
+                    if result.row is not None:
+                        record(result.row)
+                        continue
+                    if result.input_error:
+                        raise InputError(f"case {result.case_id}: {result.error}")
+                    summary.failures.append((result.case_id, result.error))
+                    count += 1
+                    if progress is not None:
+                        progress(None, count, len(cases))
+            finally:
+                close = getattr(results, "close", None)
+                if close is not None:
+                    close()
+    write_table(results_path, [done[c.case_id] for c in cases if c.case_id in done])
+    if heatmaps:
+        from walker_sim.sweep.heatmap import write_heatmaps
+
+        summary.heatmaps = write_heatmaps(
+            [done[c.case_id] for c in cases if c.case_id in done], out_dir
+        )
+    return summary

@@ -1,0 +1,146 @@
+"""The results table: one CSV row per case, appended as cases finish, sorted at the end.
+
+Every value is written as text by :func:`case_row`, in the process that ran the case, so the
+table is the same whichever executor produced it. Rows are keyed by case id and the SHA-256 of the
+case's scenario text; a row is reused on resume only if both match.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+import os
+from collections.abc import Iterable, Mapping
+from pathlib import Path
+from typing import TextIO
+
+from walker_sim.errors import InputError
+from walker_sim.runner import RunOutcome
+from walker_sim.scenario import METRIC_NAMES
+from walker_sim.sweep.cases import SweepCase
+
+GRID_COLUMNS = (
+    "controller",
+    "ground",
+    "step",
+    "force_n",
+    "direction_deg",
+    "phase",
+    "duration_s",
+)
+COLUMNS: tuple[str, ...] = (
+    "case_id",
+    *GRID_COLUMNS,
+    "impulse_n_s",
+    "fell",
+    "fall_time_s",
+    "fall_reason",
+    "captured",
+    "diverged",
+    *METRIC_NAMES,
+    "scenario_sha256",
+)
+RESULTS_FILE = "results.csv"
+
+Row = dict[str, str]
+
+
+def _text(value: object) -> str:
+    if value is None:
+        return ""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, float):
+        return repr(float(value)) if math.isfinite(value) else str(value)
+    return str(value)
+
+
+def case_row(case: SweepCase, outcome: RunOutcome) -> Row:
+    """The table row of `case` that ended in `outcome`."""
+    row: Row = {
+        "case_id": case.case_id,
+        "controller": case.controller,
+        "ground": case.ground,
+        "step": str(case.step),
+        "force_n": _text(float(case.force_n)),
+        "direction_deg": _text(float(case.direction_deg)),
+        "phase": _text(float(case.phase)),
+        "duration_s": _text(float(case.duration_s)),
+        "impulse_n_s": _text(float(case.impulse_n_s)),
+        "fell": _text(outcome.fell),
+        "fall_time_s": _text(None if outcome.fall_time_s is None else float(outcome.fall_time_s)),
+        "fall_reason": outcome.fall_reason,
+        "captured": _text(outcome.captured),
+        "diverged": _text(outcome.diverged),
+        "scenario_sha256": case.text_sha256,
+    }
+    for name in METRIC_NAMES:
+        value = outcome.metrics.get(name)
+        row[name] = _text(None if value is None else float(value))
+    return row
+
+
+class ResultsWriter:
+    """Appends rows to the results CSV, flushed per row (an interrupted sweep loses no row)."""
+
+    def __init__(self, path: Path) -> None:
+        self.path = path
+        new = not path.exists() or path.stat().st_size == 0
+        self._file: TextIO = path.open("a", encoding="utf-8", newline="")
+        self._writer = csv.DictWriter(self._file, fieldnames=COLUMNS, lineterminator="\n")
+        if new:
+            self._writer.writeheader()
+            self._file.flush()
+
+    def append(self, row: Mapping[str, str]) -> None:
+        self._writer.writerow(row)
+        self._file.flush()
+
+    def close(self) -> None:
+        self._file.close()
+
+    def __enter__(self) -> ResultsWriter:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+def read_rows(path: Path) -> list[Row]:
+    """The complete rows of a results CSV; a torn last line (interrupted write) is dropped.
+
+    The file is rewritten without the torn line, so appending continues on a clean row boundary.
+    A file with another header is not a results table of this version: an error.
+    """
+    if not path.exists():
+        return []
+    text = path.read_text(encoding="utf-8")
+    if not text:
+        return []
+    complete = text if text.endswith("\n") else text[: text.rfind("\n") + 1]
+    if not complete:
+        path.write_text("", encoding="utf-8")
+        return []
+    header = next(csv.reader(io.StringIO(complete)))
+    if tuple(header) != COLUMNS:
+        raise InputError(
+            f"{path}: not a results table of this sweep version (its columns differ); "
+            "use a fresh --out folder or delete the file"
+        )
+    rows = list(csv.DictReader(io.StringIO(complete)))
+    good = [r for r in rows if None not in r and all(r.get(c) is not None for c in COLUMNS)]
+    if complete != text:
+        path.write_text(complete, encoding="utf-8")
+    return good
+
+
+def write_table(path: Path, rows: Iterable[Mapping[str, str]]) -> None:
+    """Write the final table, sorted by case id, atomically (a temp file, then a rename)."""
+    ordered = sorted(rows, key=lambda r: r["case_id"])
+    tmp = path.with_name(path.name + ".tmp")
+    with tmp.open("w", encoding="utf-8", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=COLUMNS, lineterminator="\n")
+        writer.writeheader()
+        writer.writerows(ordered)
+    os.replace(tmp, path)

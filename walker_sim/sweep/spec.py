@@ -1,0 +1,277 @@
+"""Sweep specs: a grid of pushes over a base scenario, strict YAML with file:line errors.
+
+A spec names a base scenario (its path taken from the spec's folder) and the grid axes; every
+combination of the axes is one case, the base scenario with one push (its own pushes are dropped)::
+
+    base: ../scenarios/walker/nominal_ecps_rigid.yaml
+    grid:
+      force_n: [50, 100, 150]          # push magnitude [N], horizontal
+      direction_deg: [0, 90, 180, 270] # in the horizontal plane, 0 = +x (forward), 90 = +y (left)
+      phase: [0.2, 0.5, 0.8]           # onset, as a fraction of the step's single support
+      duration_s: [0.1]
+      step: [3]                        # push step index (1-based); default: the middle step
+      ground: [rigid, lawn]            # model: walker only; default: the base's ground
+      controller:                      # (sagittal, lateral) law pairs; default: the base's
+        - {name: ecps_ecpt, sagittal: {law: ecps}, lateral: {law: ecpt}}
+        - {name: cps, sagittal: {law: cps}, lateral: {law: cps}}
+    push: {body: pelvis, point_in_body_m: [0, 0, 0]}
+
+Unknown keys are errors; every error names ``file:line:column`` and the key path, as scenario
+errors do (the YAML machinery of :mod:`walker_sim.scenario` is reused).
+"""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Annotated, Any, Literal, NoReturn
+
+from pydantic import BaseModel, Field, ValidationError, model_validator
+from ruamel.yaml.comments import CommentedMap
+from ruamel.yaml.error import MarkedYAMLError, YAMLError
+
+from walker_sim.errors import InputError, ScenarioError
+from walker_sim.scenario import (
+    FiniteFloat,
+    LawConfig,
+    LoadedScenario,
+    NonNegativeFloat,
+    StrictModel,
+    Vector3,
+    _as_model,
+    _element_type,
+    _format_loc,
+    _PlainError,
+    _position,
+    _to_plain,
+    _yaml,
+    load_scenario,
+)
+
+
+class SweepSpecError(InputError):
+    """A sweep spec that does not validate (or whose base scenario does not)."""
+
+
+CaseName = Annotated[str, Field(min_length=1, max_length=40, pattern=r"^[A-Za-z0-9\-]+$")]
+Phase = Annotated[float, Field(ge=0.0, lt=1.0, allow_inf_nan=False)]
+Duration = Annotated[float, Field(gt=0.0, le=60.0, allow_inf_nan=False)]
+StepIndex = Annotated[int, Field(ge=1, le=200)]
+GroundKind = Literal["rigid", "lawn"]
+
+#: Name of the controller axis value when the spec keeps the base scenario's laws.
+BASE_CONTROLLER = "base"
+
+
+NonEmpty = Field(min_length=1)
+
+
+class ControllerChoice(StrictModel):
+    """One value of the controller axis: a named (sagittal, lateral) law pair."""
+
+    name: CaseName
+    """Used in case ids and file names: letters, digits and '-'."""
+    sagittal: LawConfig
+    lateral: LawConfig
+
+
+class SweepGrid(StrictModel):
+    """The axes; a case is one value of each."""
+
+    force_n: Annotated[tuple[NonNegativeFloat, ...], NonEmpty]
+    """Push magnitudes [N] (horizontal)."""
+    direction_deg: Annotated[tuple[FiniteFloat, ...], NonEmpty] = (0.0,)
+    """Push directions [deg] in the horizontal plane: 0 = +x (forward), 90 = +y (left)."""
+    phase: Annotated[tuple[Phase, ...], NonEmpty] = (0.5,)
+    """Push onsets as fractions of the pushed step's single support."""
+    duration_s: Annotated[tuple[Duration, ...], NonEmpty] = (0.1,)
+    step: Annotated[tuple[StepIndex, ...], NonEmpty] | None = None
+    """None: the middle step of the base gait, (steps + 1) // 2."""
+    ground: Annotated[tuple[GroundKind, ...], NonEmpty] | None = None
+    """None: the base scenario's ground (model: walker only)."""
+    controller: Annotated[tuple[ControllerChoice, ...], NonEmpty] | None = None
+    """None: the base scenario's laws, named 'base'."""
+
+    @model_validator(mode="after")
+    def _distinct(self) -> SweepGrid:
+        for name in ("force_n", "direction_deg", "phase", "duration_s", "step", "ground"):
+            values = getattr(self, name)
+            if values is not None and len(set(values)) != len(values):
+                dupes = sorted({v for v in values if values.count(v) > 1})
+                raise ValueError(f"grid.{name} lists a value more than once: {dupes}")
+        if self.controller is not None:
+            names = [c.name for c in self.controller]
+            if len(set(names)) != len(names):
+                dupes = sorted({n for n in names if names.count(n) > 1})
+                raise ValueError(f"grid.controller names must be unique, repeated: {dupes}")
+        return self
+
+
+class SweepPush(StrictModel):
+    """What every case's push shares."""
+
+    body: str = "pelvis"
+    point_in_body_m: Vector3 = (0.0, 0.0, 0.0)
+
+
+class SweepSpec(StrictModel):
+    """A push-recovery sweep."""
+
+    base: Annotated[str, Field(min_length=1)]
+    """Base scenario file, relative to the spec's folder."""
+    description: str = ""
+    grid: SweepGrid
+    push: SweepPush = SweepPush()
+
+
+@dataclass(frozen=True)
+class LoadedSweep:
+    """A validated spec, where it came from, and its validated base scenario."""
+
+    spec: SweepSpec
+    path: Path
+    base: LoadedScenario
+    base_plain: Mapping[str, Any]
+    """The base scenario document as plain data (dicts, lists, scalars)."""
+
+    @property
+    def steps(self) -> tuple[int, ...]:
+        if self.spec.grid.step is not None:
+            return tuple(self.spec.grid.step)
+        return ((self.base.scenario.gait.steps + 1) // 2,)
+
+    @property
+    def grounds(self) -> tuple[str, ...]:
+        if self.base.scenario.model != "walker":
+            return ("",)
+        if self.spec.grid.ground is not None:
+            return tuple(self.spec.grid.ground)
+        return (self.base.scenario.walker.ground.kind,)
+
+    @property
+    def controllers(self) -> tuple[ControllerChoice, ...]:
+        if self.spec.grid.controller is not None:
+            return tuple(self.spec.grid.controller)
+        c = self.base.scenario.controller
+        return (ControllerChoice(name=BASE_CONTROLLER, sagittal=c.sagittal, lateral=c.lateral),)
+
+
+def _model_at(path: Sequence[str | int]) -> type[BaseModel] | None:
+    model: type[BaseModel] | None = SweepSpec
+    annotation: Any = None
+    for part in path:
+        if isinstance(part, int):
+            if annotation is None:
+                return None
+            annotation = _element_type(annotation)
+            model = _as_model(annotation)
+            continue
+        if model is None or part not in model.model_fields:
+            return None
+        annotation = model.model_fields[part].annotation
+        model = _as_model(annotation)
+    return model
+
+
+def _describe(error: Mapping[str, Any]) -> tuple[tuple[str | int, ...], str]:
+    loc = tuple(p for p in error["loc"] if isinstance(p, str | int))
+    kind = error["type"]
+    if kind == "extra_forbidden":
+        parent = _model_at(loc[:-1])
+        valid = sorted(parent.model_fields) if parent is not None else []
+        key = str(loc[-1])
+        close = difflib.get_close_matches(key, valid, n=1, cutoff=0.5)
+        hint = f"; did you mean {close[0]!r}?" if close else ""
+        return loc, f"unknown key {key!r}{hint} (valid keys: {', '.join(valid)})"
+    if kind == "missing":
+        return loc, "required key is missing"
+    message = str(error["msg"])
+    if message.startswith("Value error, "):
+        message = message[len("Value error, ") :]
+    if "input" in error and not isinstance(error["input"], dict | list):
+        message += f" (got {error['input']!r})"
+    return loc, message
+
+
+def _raise(source: str, root: Any, problems: list[tuple[tuple[str | int, ...], str]]) -> NoReturn:
+    lines = []
+    for loc, message in problems:
+        pos = _position(root, loc)
+        where = f"{source}:{pos[0]}:{pos[1]}" if pos else source
+        lines.append(f"{where}: {_format_loc(loc)}: {message}")
+    raise SweepSpecError("\n".join(lines))
+
+
+def parse_sweep_spec(text: str, source: str) -> tuple[SweepSpec, CommentedMap]:
+    """Validate a spec document (without its base); `source` names it in errors."""
+    try:
+        root = _yaml().load(text)
+    except MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        where = f"{source}:{mark.line + 1}:{mark.column + 1}" if mark is not None else source
+        problem = exc.problem or "invalid YAML"
+        raise SweepSpecError(f"{where}: YAML syntax error: {problem}") from exc
+    except YAMLError as exc:
+        raise SweepSpecError(f"{source}: YAML error: {exc}") from exc
+    if not isinstance(root, CommentedMap):
+        raise SweepSpecError(
+            f"{source}:1:1: (document): expected a mapping of sweep keys (base, grid, push), got "
+            f"{type(root).__name__ if root is not None else 'an empty document'}"
+        )
+    try:
+        plain = _to_plain(root, ())
+    except _PlainError as exc:
+        _raise(source, root, [(exc.path, exc.message)])
+    try:
+        spec = SweepSpec.model_validate(plain)
+    except ValidationError as exc:
+        _raise(source, root, [_describe(error) for error in exc.errors()])
+    return spec, root
+
+
+def load_sweep_spec(path: Path) -> LoadedSweep:
+    """Read and validate a spec and its base scenario, and check the grid against the base."""
+    source = str(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError as exc:
+        raise SweepSpecError(f"{path}: no such sweep spec") from exc
+    except (OSError, UnicodeDecodeError) as exc:
+        raise SweepSpecError(f"{path}: cannot read sweep spec: {exc}") from exc
+    spec, root = parse_sweep_spec(text, source)
+    base_path = Path(spec.base)
+    if not base_path.is_absolute():
+        base_path = path.parent / base_path
+    if not base_path.is_file():
+        _raise(source, root, [(("base",), f"no such scenario file {str(base_path)!r}")])
+    try:
+        base = load_scenario(base_path)
+    except ScenarioError as exc:
+        pos = _position(root, ("base",))
+        where = f"{source}:{pos[0]}:{pos[1]}" if pos else source
+        raise SweepSpecError(f"{where}: base: the base scenario does not validate:\n{exc}") from exc
+    problems: list[tuple[tuple[str | int, ...], str]] = []
+    scenario = base.scenario
+    for i, step in enumerate(spec.grid.step or ()):
+        if step > scenario.gait.steps:
+            problems.append(
+                (
+                    ("grid", "step", i),
+                    f"step {step} does not exist; the base gait has {scenario.gait.steps} steps",
+                )
+            )
+    if scenario.model != "walker" and spec.grid.ground is not None:
+        problems.append(
+            (
+                ("grid", "ground"),
+                f"ground applies to model: walker only, the base is model: {scenario.model}",
+            )
+        )
+    if problems:
+        _raise(source, root, problems)
+    base_plain = _to_plain(_yaml().load(base.text), ())
+    if "name" not in base_plain:
+        base_plain["name"] = scenario.name
+    return LoadedSweep(spec=spec, path=path, base=base, base_plain=base_plain)

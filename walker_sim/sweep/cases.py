@@ -95,7 +95,7 @@ def expand_cases(sweep: LoadedSweep) -> list[SweepCase]:
         parts += [f"s{step}", f"f{_num(force)}", f"d{_num(direction)}"]
         parts += [f"p{_num(phase)}", f"t{_num(duration)}"]
         case_id = "_".join(parts)
-        doc = {"name": case_id, "description": ""}
+        doc: dict[str, Any] = {"name": case_id, "description": ""}
         doc.update(copy.deepcopy(base_doc))
         doc["name"] = case_id
         doc["description"] = (

@@ -137,6 +137,9 @@ class WalkerConfig(StrictModel):
     state_source: Literal["estimate", "ground_truth"] = "estimate"
     ik_solver: str = "osqp"
     gravity_feedforward: bool = True
+    double_support_zmp: Literal["linear", "step"] = "linear"
+    """Reference ZMP in double support: moving linearly to the new foot (continuous double
+    support), or jumping there at touchdown as in the paper's plan (`step`)."""
     """Add the static gravity torques / servo stiffness to the joint targets (removes the sag)."""
     ground: GroundConfig = GroundConfig()
 

@@ -4,10 +4,13 @@ Inputs: the pelvis IMU orientation and gyro, the joint encoders (position and ve
 ankle force/torque sensors. Outputs: CoM position and velocity, capture point, measured ZMP, all
 in the world frame.
 
-Kinematics are anchored on the stance foot: its world position is latched when it becomes the
-support foot (from the chain through the previous stance foot) and the pelvis position follows
+Kinematics are anchored on the foot that carries the load: its world position is latched when it
+becomes the anchor (from the chain through the previous anchor) and the pelvis position follows
 from the leg's forward kinematics with the IMU orientation. The pelvis linear velocity comes from
-the stance foot not moving: J_foot v = 0 solved for the free-flyer linear velocity. The ZMP is the
+the anchor foot not moving: J_foot v = 0 solved for the free-flyer linear velocity. The anchor is
+chosen from the measured foot forces, not from the plan: at an early touchdown the planned stance
+foot can be lifted off the ground, and a velocity estimate tied to it then jumps by decimetres per
+second. It changes only when the other foot carries `anchor_switch_ratio` times more. The ZMP is the
 force-weighted centre of pressure of the loaded feet: p = (-tau_y, tau_x) / f_z about each sole
 centre, in the sole frame, moved into the world with the estimated sole pose.
 
@@ -90,12 +93,19 @@ def zmp_from_wrenches(
 class KinematicEstimator:
     """IMU + encoders + foot F/T, anchored on the stance foot."""
 
-    def __init__(self, robot: WalkerModel, omega_per_s: float, min_foot_force_n: float = 20.0):
+    def __init__(
+        self,
+        robot: WalkerModel,
+        omega_per_s: float,
+        min_foot_force_n: float = 20.0,
+        anchor_switch_ratio: float = 1.5,
+    ):
         self._robot = robot
         self._model = robot.pin_model
         self._data = self._model.createData()
         self._omega = omega_per_s
         self._min_force = min_foot_force_n
+        self._switch_ratio = anchor_switch_ratio
         self._q = pin.neutral(self._model)
         self._v = np.zeros(self._model.nv)
         self._sole_frames = [foot.sole_frame_id for foot in robot.feet]
@@ -138,6 +148,12 @@ class KinematicEstimator:
         v[3:6] = self._imu_rot_in_pelvis @ robot.imu_gyro(data)
         v[6:] = robot.joint_velocities(data)
         v[0:3] = 0.0
+        for i in range(2):
+            robot.foot_wrench_in_sole(data, i, self._wrenches[i])
+        other = 1 - self._anchor_foot
+        f_anchor, f_other = self._wrenches[self._anchor_foot, 2], self._wrenches[other, 2]
+        if f_other > self._min_force and f_other > self._switch_ratio * f_anchor:
+            self.switch_anchor(other)
 
         pin.forwardKinematics(model, pdata, q)
         anchor_frame = self._sole_frames[self._anchor_foot]
@@ -156,7 +172,6 @@ class KinematicEstimator:
             placement = pin.updateFramePlacement(model, pdata, frame)
             est.sole_position_m[i] = placement.translation
             self._sole_rot[i] = placement.rotation
-            robot.foot_wrench_in_sole(data, i, self._wrenches[i])
         est.foot_force_z_n[:] = self._wrenches[:, 2]
         est.zmp_valid, est.total_force_z_n = zmp_from_wrenches(
             self._wrenches, est.sole_position_m, self._sole_rot, self._min_force, est.zmp_xy_m

@@ -147,6 +147,7 @@ class WalkerRun:
             law_y=law_spec(scenario.controller.lateral),
             ik_solver=cfg.ik_solver,
             gravity_feedforward=cfg.gravity_feedforward,
+            double_support_zmp=cfg.double_support_zmp,
             zmp_damping_per_s=scenario.controller.zmp_damping_per_s,
         )
         self.controller = WalkingController(
@@ -183,7 +184,6 @@ class WalkerRun:
         self.log_every = max(1, round(1.0 / (scenario.log.rate_hz * cfg.control_period_s)))
         self.monitor_every = max(1, round(MONITOR_PERIOD_S / cfg.control_period_s))
         self.use_truth = cfg.state_source == "ground_truth"
-        self._last_anchor = anchor
         self._last_contact = [True, True]
         self.monitor = _Monitor()
         self.profile = profile
@@ -402,10 +402,6 @@ class WalkerRun:
                     segment=int(segment.index),
                 )
                 last_segment = sample.segment_index
-            anchor = controller.anchor_foot_at(sample)
-            if anchor != self._last_anchor:
-                estimator.switch_anchor(anchor)
-                self._last_anchor = anchor
             self._touchdowns(t_s, est)
             robot.ctrl_from_q_joints(q_target, out=data.ctrl)
             if tick % self.monitor_every == 0:

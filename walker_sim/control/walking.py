@@ -18,19 +18,23 @@ import numpy as np
 import pinocchio as pin
 from numpy.typing import NDArray
 
+from walker_sim.control.continuous_ds import ContinuousDsReference
 from walker_sim.control.estimator import StateEstimate
 from walker_sim.control.gait_reference import GaitReference, GaitSample
 from walker_sim.control.gravity_feedforward import GravityFeedforward
 from walker_sim.control.zmp_control import ZmpController
-from walker_sim.core.capture_point import LawSpec, desired_zmp, law_step_time_s
-from walker_sim.core.footsteps import FootstepPlan
+from walker_sim.core.capture_point import (
+    LawSpec,
+    desired_zmp,
+    law_affine_gains,
+    law_horizon_s,
+    law_step_time_s,
+)
+from walker_sim.core.footsteps import FootstepPlan, Segment
 from walker_sim.core.zmp import SupportPolygon, foot_rectangle_xy_m
-from walker_sim.ik.com_task import ComTask
-from walker_sim.ik.frame_task import FrameTask
-from walker_sim.ik.limits import ConfigurationLimit, VelocityLimit
-from walker_sim.ik.orientation_task import OrientationTask
-from walker_sim.ik.posture_task import PostureTask
-from walker_sim.ik.wbik import IntegrationMode, WholeBodyIK
+from walker_sim.errors import InputError
+from walker_sim.ik.walker_ik import WalkerIKParams, make_walker_ik
+from walker_sim.ik.wbik import IntegrationMode
 from walker_sim.robot.walker import FREE_NQ, WalkerModel
 
 
@@ -46,6 +50,7 @@ class WalkingParams:
     law_y: LawSpec
     ik_solver: str = "osqp"
     gravity_feedforward: bool = True
+    double_support_zmp: str = "linear"  # "linear" (continuous DS) or "step" (the paper's jump)
     zmp_damping_per_s: float = 8.0
     com_cost: float = 100.0
     foot_cost: float = 1000.0
@@ -85,6 +90,15 @@ class WalkingController:
         self.params = params
         self.omega = plan.omega_per_s
         self.reference = GaitReference(plan, params.swing_height_m)
+        self.continuous_ds: ContinuousDsReference | None = None
+        if params.double_support_zmp == "linear":
+            for law in (params.law_x, params.law_y):
+                if law.kind != "open_loop" and (law.xi0 != "planned" or law.form != "exact"):
+                    raise InputError(
+                        f"{law.label}: xi0='measured' and form='paper_approx' need "
+                        "walker.double_support_zmp: step (the paper's piecewise-constant ZMP)"
+                    )
+            self.continuous_ds = ContinuousDsReference(plan, plan.gait.double_support_s)
         self.zmp_control = ZmpController(
             params.zmp_gain,
             robot.total_mass_kg,
@@ -94,25 +108,19 @@ class WalkingController:
             # An open-loop axis is pure playback of the plan: no CP law and no eq. (9) either.
             active_axes=(params.law_x.kind != "open_loop", params.law_y.kind != "open_loop"),
         )
-        model = robot.pin_model
-        self.com_task = ComTask(cost=params.com_cost)
-        self.pelvis_task = OrientationTask(model, robot.pelvis_frame_id, cost=params.pelvis_cost)
-        self.foot_tasks = [
-            FrameTask(model, foot.sole_frame_id, params.foot_cost, params.foot_cost)
-            for foot in robot.feet
-        ]
-        self.posture_task = PostureTask(model, cost=params.posture_cost)
-        self.posture_task.set_target(q_initial_pin)
-        self.ik = WholeBodyIK(
-            model,
-            [self.com_task, self.pelvis_task, *self.foot_tasks, self.posture_task],
-            [ConfigurationLimit(model), VelocityLimit(model)],
-            dt=params.control_period_s,
-            mode=IntegrationMode.REFERENCE,
+        self.ik, tasks = make_walker_ik(
+            robot,
+            q_initial_pin,
+            WalkerIKParams(dt_s=params.control_period_s),
+            IntegrationMode.REFERENCE,
             solver=params.ik_solver,
-            q0=q_initial_pin,
         )
+        self.com_task = tasks.com
+        self.pelvis_task = tasks.pelvis
+        self.foot_tasks = list(tasks.feet)
+        self.posture_task = tasks.posture
         self.pelvis_task.set_target(np.eye(3))
+        self._step_period_s = plan.gait.step_period_s
         self._foot_size = [2.0 * foot.sole_half_size_m for foot in robot.feet]
         self._polygon_key: tuple[int, int] = (-1, -1)
         self.polygon: SupportPolygon | None = None
@@ -173,27 +181,37 @@ class WalkingController:
         tau = sample.time_in_segment_s
 
         # Outer loop: the CP law's desired ZMP, then the projection onto the support polygon.
-        t_law, _ = law_step_time_s(segment, tau)
-        law_key = (sample.segment_index, int(round((tau - t_law) / params.control_period_s)))
-        if law_key != self._law_step_key:
-            self._cp_step_start = (float(est.cp_xy_m[0]), float(est.cp_xy_m[1]))
-            self._law_step_key = law_key
-        law = desired_zmp(
-            segment,
-            tau,
-            (float(est.cp_xy_m[0]), float(est.cp_xy_m[1])),
-            params.law_x,
-            params.law_y,
-            self.omega,
-            self.plan.gait.step_period_s,
-            self._cp_step_start,
-        )
+        if self.continuous_ds is not None:
+            self.continuous_ds.sample(
+                time_s,
+                sample.zmp_ref_xy_m,
+                sample.cp_ref_xy_m,
+                sample.com_ref_xy_m,
+                sample.com_vel_ref_xy_m_s,
+            )
+            px, py = self._feedback_law(segment, tau, sample, est)
+        else:
+            t_law, _ = law_step_time_s(segment, tau)
+            law_key = (sample.segment_index, int(round((tau - t_law) / params.control_period_s)))
+            if law_key != self._law_step_key:
+                self._cp_step_start = (float(est.cp_xy_m[0]), float(est.cp_xy_m[1]))
+                self._law_step_key = law_key
+            law = desired_zmp(
+                segment,
+                tau,
+                (float(est.cp_xy_m[0]), float(est.cp_xy_m[1])),
+                params.law_x,
+                params.law_y,
+                self.omega,
+                self.plan.gait.step_period_s,
+                self._cp_step_start,
+            )
+            px, py = law.zmp_desired_xy_m
+            out.cp_target_xy_m[0], out.cp_target_xy_m[1] = law.cp_target_xy_m
         polygon = self._support_polygon(sample, est)
-        px, py = law.zmp_desired_xy_m
         ax, ay = polygon.project_point(px, py)
         out.zmp_desired_xy_m[0], out.zmp_desired_xy_m[1] = px, py
         out.zmp_applied_xy_m[0], out.zmp_applied_xy_m[1] = ax, ay
-        out.cp_target_xy_m[0], out.cp_target_xy_m[1] = law.cp_target_xy_m
         out.saturated = (ax - px) ** 2 + (ay - py) ** 2 > 1e-18
 
         # Inner loop, eq. (9): the measured-to-desired ZMP error shifts the CoM reference.
@@ -246,6 +264,24 @@ class WalkingController:
             self.stage_s[3] = solve
             self.stage_s[2] = (t3 - t2) - solve  # kinematics, integration, gravity feedforward
         return self.q_joints_target
+
+    def _feedback_law(
+        self, segment: Segment, tau: float, sample: GaitSample, est: StateEstimate
+    ) -> tuple[float, float]:
+        """The exact laws in feedback form on the continuous-DS reference:
+        p = p_ref + E/(E − 1) (ξ − ξ_ref), E = e^{ω dT} with each law's dT (module docstring of
+        continuous_ds); the CP target logged is p_ref + E (ξ_ref − p_ref)."""
+        _, t_left = law_step_time_s(segment, tau)
+        out = self.output
+        result = [0.0, 0.0]
+        for axis, law in enumerate((self.params.law_x, self.params.law_y)):
+            p_ref = float(sample.zmp_ref_xy_m[axis])
+            xi_ref = float(sample.cp_ref_xy_m[axis])
+            growth = math.exp(self.omega * law_horizon_s(law, t_left, self._step_period_s))
+            gain_xi, _ = law_affine_gains(law, growth)
+            result[axis] = p_ref + float(gain_xi) * (float(est.cp_xy_m[axis]) - xi_ref)
+            out.cp_target_xy_m[axis] = p_ref + growth * (xi_ref - p_ref)
+        return result[0], result[1]
 
     def _load_share(self, sample: GaitSample, zmp_xy_m: NDArray[np.float64]) -> tuple[float, float]:
         """Planned (left, right) share of the weight in double support: where the commanded ZMP

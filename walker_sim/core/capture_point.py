@@ -165,11 +165,6 @@ def law_step_time_s(segment: Segment, time_in_segment_s: float) -> tuple[float, 
     return time_in_segment_s, segment.law_period_s - time_in_segment_s
 
 
-def law_step_start_cp_xy_m(segment: Segment) -> XY:
-    """Planned ξ_0 of the law's current step (constant over virtual steps: CP = ZMP at rest)."""
-    return segment.cp_start_xy_m
-
-
 @dataclass(frozen=True)
 class LawOutput:
     """Result of :func:`desired_zmp`: desired ZMP before projection, CP target, horizons."""

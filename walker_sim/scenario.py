@@ -1,7 +1,7 @@
 """Scenario files: strict, typed, frozen configuration read from YAML.
 
-A scenario names the model (`lipm` or `walker`), the gait, the capture-point law per axis, the pushes,
-the fall criteria and the expected outcome. Unknown keys are errors; every error names
+A scenario names the model (`lipm` or `walker`), the gait, the capture-point law per axis, the
+pushes, the fall criteria and the expected outcome. Unknown keys are errors; every error names
 ``file:line:column``, the key path and what was expected, and suggests the nearest valid key.
 
 Defaults live here, once. The gait and law defaults are those of the paper's LIPM experiment

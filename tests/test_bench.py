@@ -1,0 +1,61 @@
+"""`walker-sim bench`: a short run gives every figure, positive and finite (no time limits)."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from walker_sim.cli.app import app
+from walker_sim.control.scenario_run import STAGES
+
+ROOT = Path(__file__).resolve().parents[1]
+RIGID = ROOT / "scenarios" / "walker" / "nominal_ecps_rigid.yaml"
+LIPM = ROOT / "scenarios" / "lipm" / "nominal_ecps.yaml"
+
+
+def _positive_finite(value: object) -> bool:
+    return isinstance(value, int | float) and math.isfinite(value) and value > 0
+
+
+def test_short_bench_writes_every_figure(tmp_path: Path) -> None:
+    out = tmp_path / "bench.json"
+    args = ["bench", str(RIGID), "--duration", "0.3", "--repeats", "1", "--json", str(out)]
+    if LIPM.exists():
+        args += ["--lipm", str(LIPM), "--lipm-cases", "50"]
+    result = CliRunner().invoke(app, args)
+    assert result.exit_code == 0, result.output
+    payload = json.loads(out.read_text())
+    for key in (
+        "bare_ticks_per_s",
+        "full_ticks_per_s",
+        "logged_ticks_per_s",
+        "ratio_full_vs_bare",
+        "ratio_logged_vs_bare",
+    ):
+        assert _positive_finite(payload[key]), (key, payload[key])
+    assert payload["ticks"] == 300
+    assert set(payload["stages_us"]) == set(STAGES)
+    # Every stage runs on every tick except logging (every 10th at 100 Hz): its median may be ~0.
+    for stage, value in payload["stages_us"].items():
+        if stage != "logging":
+            assert _positive_finite(value), (stage, value)
+    assert _positive_finite(payload["stages_mean_us"]["logging"])
+    if LIPM.exists():
+        lipm = payload["lipm"]
+        assert lipm["batch_cases"] == 50
+        assert _positive_finite(lipm["single_run_s"]) and _positive_finite(lipm["batch_s"])
+
+
+def test_bench_rejects_a_lipm_scenario_as_the_walker_scenario() -> None:
+    if not LIPM.exists():
+        pytest.skip("no LIPM scenario shipped yet")
+    result = CliRunner().invoke(app, ["bench", str(LIPM), "--duration", "0.1", "--repeats", "1"])
+    assert result.exit_code == 2
+    assert (
+        "error: nominal_ecps: the full-stack benchmark needs a model: walker scenario, "
+        "got model: lipm" in result.output
+    )

@@ -104,6 +104,8 @@ class ControllerConfig(StrictModel):
     """k_f m of the position-based ZMP control, eq. (9) (full-body model only)."""
     zmp_damping_per_s: Annotated[float, Field(ge=0.0, le=1000.0, allow_inf_nan=False)] = 8.0
     """Damping D of the eq. (9) CoM shift, ẍ_d gets −D ẋ_d (our addition; see zmp_control)."""
+    zmp_margin_m: Annotated[float, Field(ge=0.0, le=0.05, allow_inf_nan=False)] = 0.03
+    """Project the desired ZMP this far inside each sole's edges (full-body model; 0: the edge)."""
 
 
 class LipmConfig(StrictModel):

@@ -1,4 +1,6 @@
-description: Nominal 6-step walk and stop on rigid ground, CPS in x and y.
+description: >-
+  Nominal walk of the Walker (Sec. IV.B gait: 6 steps of 0.25 m, width 0.205 m, T_step 1.2 s with
+  0.36 s double support) and stop on rigid ground, ecps in x, eCPT (dT = 3 T_step) in y.
 model: walker
 gait:
   steps: 6
@@ -12,8 +14,9 @@ gait:
 controller:
   sagittal: {law: ecps}
   lateral: {law: ecpt}
-  zmp_gain: 1.0
 walker:
   ground: {kind: rigid}
 expect:
   fall: false
+  metrics:
+    final_position_error_m: {max: 0.05}

@@ -148,6 +148,7 @@ class WalkerRun:
             ik_solver=cfg.ik_solver,
             gravity_feedforward=cfg.gravity_feedforward,
             double_support_zmp=cfg.double_support_zmp,
+            zmp_margin_m=scenario.controller.zmp_margin_m,
             zmp_damping_per_s=scenario.controller.zmp_damping_per_s,
         )
         self.controller = WalkingController(

@@ -51,6 +51,7 @@ class WalkingParams:
     ik_solver: str = "osqp"
     gravity_feedforward: bool = True
     double_support_zmp: str = "linear"  # "linear" (continuous DS) or "step" (the paper's jump)
+    zmp_margin_m: float = 0.0  # the desired ZMP is projected this far inside each sole's edges
     zmp_damping_per_s: float = 8.0
     com_cost: float = 100.0
     foot_cost: float = 1000.0
@@ -163,7 +164,7 @@ class WalkingController:
                 if foot == sample.swing_foot:
                     continue
                 hold = self.plan.footholds[sample.foot_foothold[foot]]
-                length, width = self._foot_size[foot]
+                length, width = self._foot_size[foot] - 2.0 * self.params.zmp_margin_m
                 rectangles.append(
                     foot_rectangle_xy_m(est.sole_position_m[foot, 0:2], length, width, hold.yaw_rad)
                 )

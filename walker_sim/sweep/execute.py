@@ -235,7 +235,8 @@ def run_sweep(
         if sweep.base.scenario.model == "lipm" and not logs:
             from walker_sim.sweep.lipm_batch import run_lipm_batches
 
-            for rows in run_lipm_batches(sweep.base.scenario, sweep.controllers, todo):
+            todo_ids = {c.case_id for c in todo}
+            for rows in run_lipm_batches(sweep.base.scenario, sweep.controllers, cases, todo_ids):
                 for row in rows:
                     record(row)
         else:

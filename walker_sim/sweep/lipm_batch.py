@@ -10,7 +10,7 @@ series, which a batch does not keep (memory would grow with cases × ticks); the
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator, Sequence
+from collections.abc import Collection, Iterator, Sequence
 
 import numpy as np
 
@@ -35,9 +35,15 @@ def run_lipm_batches(
     base: Scenario,
     controllers: Sequence[ControllerChoice],
     cases: Sequence[SweepCase],
+    todo: Collection[str],
     batch_size: int = BATCH_SIZE,
 ) -> Iterator[list[Row]]:
-    """The rows of `cases` (LIPM base `base`), one list per simulator batch."""
+    """The rows of the cases in `todo` (ids) of the sweep `cases`, one list per simulator batch.
+
+    The batches are fixed slices of `cases` (all of the sweep's, sorted), and a batch with any
+    case to do runs whole: the simulator's CoM sums are matrix products whose last bits depend on
+    the batch, so a resumed sweep must batch exactly as the first attempt to give the same table.
+    """
     params = lipm_params(base)
     gait = gait_params(base.gait, base.lipm.foot_length_m, base.lipm.foot_width_m)
     plan = plan_footsteps(gait, params.omega_per_s)
@@ -49,6 +55,8 @@ def run_lipm_batches(
     rest_x, rest_y = plan.final_rest_xy_m
     for lo in range(0, len(cases), batch_size):
         batch = cases[lo : lo + batch_size]
+        if not any(c.case_id in todo for c in batch):
+            continue
         n = len(batch)
         force = np.empty((n, 2))
         duration = np.empty(n)
@@ -70,8 +78,16 @@ def run_lipm_batches(
         )
         rows = []
         for i, case in enumerate(batch):
+            if case.case_id not in todo:
+                continue
             fell = bool(result.fell[i])
             final = result.final_com_xy_m[i]
+            metrics = {
+                "max_cp_error_m": float(result.max_cp_error_m[i]),
+                "zmp_saturated_time_s": float(result.saturated_time_s[i]),
+            }
+            if not fell:  # as the scenario runner: where a fallen walk ended means nothing
+                metrics["final_position_error_m"] = math.hypot(final[0] - rest_x, final[1] - rest_y)
             outcome = RunOutcome(
                 name=case.case_id,
                 model="lipm",
@@ -79,11 +95,7 @@ def run_lipm_batches(
                 fall_time_s=float(result.fall_time_s[i]) if fell else None,
                 fall_reason=reason if fell else "",
                 captured=bool(result.captured[i]),
-                metrics={
-                    "max_cp_error_m": float(result.max_cp_error_m[i]),
-                    "zmp_saturated_time_s": float(result.saturated_time_s[i]),
-                    "final_position_error_m": math.hypot(final[0] - rest_x, final[1] - rest_y),
-                },
+                metrics=metrics,
             )
             rows.append(case_row(case, outcome))
         yield rows

@@ -28,7 +28,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Annotated, Any, Literal, NoReturn
 
-from pydantic import BaseModel, Field, ValidationError, model_validator
+from pydantic import BaseModel, Field, ValidationError, field_validator
 from ruamel.yaml.comments import CommentedMap
 from ruamel.yaml.error import MarkedYAMLError, YAMLError
 
@@ -78,7 +78,7 @@ class ControllerChoice(StrictModel):
 
 
 class SweepGrid(StrictModel):
-    """The axes; a case is one value of each."""
+    """The axes; a case is one value of each. An empty axis takes the base scenario's value."""
 
     force_n: Annotated[tuple[NonNegativeFloat, ...], NonEmpty]
     """Push magnitudes [N] (horizontal)."""
@@ -87,26 +87,29 @@ class SweepGrid(StrictModel):
     phase: Annotated[tuple[Phase, ...], NonEmpty] = (0.5,)
     """Push onsets as fractions of the pushed step's single support."""
     duration_s: Annotated[tuple[Duration, ...], NonEmpty] = (0.1,)
-    step: Annotated[tuple[StepIndex, ...], NonEmpty] | None = None
-    """None: the middle step of the base gait, (steps + 1) // 2."""
-    ground: Annotated[tuple[GroundKind, ...], NonEmpty] | None = None
-    """None: the base scenario's ground (model: walker only)."""
-    controller: Annotated[tuple[ControllerChoice, ...], NonEmpty] | None = None
-    """None: the base scenario's laws, named 'base'."""
+    step: tuple[StepIndex, ...] = ()
+    """Pushed steps (1-based); empty: the middle step of the base gait, (steps + 1) // 2."""
+    ground: tuple[GroundKind, ...] = ()
+    """Grounds (model: walker only); empty: the base scenario's."""
+    controller: tuple[ControllerChoice, ...] = ()
+    """Law pairs; empty: the base scenario's, named 'base'."""
 
-    @model_validator(mode="after")
-    def _distinct(self) -> SweepGrid:
-        for name in ("force_n", "direction_deg", "phase", "duration_s", "step", "ground"):
-            values = getattr(self, name)
-            if values is not None and len(set(values)) != len(values):
-                dupes = sorted({v for v in values if values.count(v) > 1})
-                raise ValueError(f"grid.{name} lists a value more than once: {dupes}")
-        if self.controller is not None:
-            names = [c.name for c in self.controller]
-            if len(set(names)) != len(names):
-                dupes = sorted({n for n in names if names.count(n) > 1})
-                raise ValueError(f"grid.controller names must be unique, repeated: {dupes}")
-        return self
+    @field_validator("force_n", "direction_deg", "phase", "duration_s", "step", "ground")
+    @classmethod
+    def _distinct(cls, values: tuple[Any, ...]) -> tuple[Any, ...]:
+        if len(set(values)) != len(values):
+            dupes = sorted({v for v in values if values.count(v) > 1})
+            raise ValueError(f"lists a value more than once: {dupes}")
+        return values
+
+    @field_validator("controller")
+    @classmethod
+    def _distinct_names(cls, values: tuple[ControllerChoice, ...]) -> tuple[ControllerChoice, ...]:
+        names = [c.name for c in values]
+        if len(set(names)) != len(names):
+            dupes = sorted({n for n in names if names.count(n) > 1})
+            raise ValueError(f"controller names must be unique, repeated: {dupes}")
+        return values
 
 
 class SweepPush(StrictModel):
@@ -138,22 +141,22 @@ class LoadedSweep:
 
     @property
     def steps(self) -> tuple[int, ...]:
-        if self.spec.grid.step is not None:
-            return tuple(self.spec.grid.step)
+        if self.spec.grid.step:
+            return self.spec.grid.step
         return ((self.base.scenario.gait.steps + 1) // 2,)
 
     @property
     def grounds(self) -> tuple[str, ...]:
         if self.base.scenario.model != "walker":
             return ("",)
-        if self.spec.grid.ground is not None:
-            return tuple(self.spec.grid.ground)
+        if self.spec.grid.ground:
+            return self.spec.grid.ground
         return (self.base.scenario.walker.ground.kind,)
 
     @property
     def controllers(self) -> tuple[ControllerChoice, ...]:
-        if self.spec.grid.controller is not None:
-            return tuple(self.spec.grid.controller)
+        if self.spec.grid.controller:
+            return self.spec.grid.controller
         c = self.base.scenario.controller
         return (ControllerChoice(name=BASE_CONTROLLER, sagittal=c.sagittal, lateral=c.lateral),)
 
@@ -204,6 +207,14 @@ def _raise(source: str, root: Any, problems: list[tuple[tuple[str | int, ...], s
     raise SweepSpecError("\n".join(lines))
 
 
+def _kind(node: Any) -> str:
+    if node is None:
+        return "an empty document"
+    if isinstance(node, list):
+        return "a list"
+    return f"a {type(node).__name__}"
+
+
 def parse_sweep_spec(text: str, source: str) -> tuple[SweepSpec, CommentedMap]:
     """Validate a spec document (without its base); `source` names it in errors."""
     try:
@@ -218,7 +229,7 @@ def parse_sweep_spec(text: str, source: str) -> tuple[SweepSpec, CommentedMap]:
     if not isinstance(root, CommentedMap):
         raise SweepSpecError(
             f"{source}:1:1: (document): expected a mapping of sweep keys (base, grid, push), got "
-            f"{type(root).__name__ if root is not None else 'an empty document'}"
+            f"{_kind(root)}"
         )
     try:
         plain = _to_plain(root, ())
@@ -254,7 +265,7 @@ def load_sweep_spec(path: Path) -> LoadedSweep:
         raise SweepSpecError(f"{where}: base: the base scenario does not validate:\n{exc}") from exc
     problems: list[tuple[tuple[str | int, ...], str]] = []
     scenario = base.scenario
-    for i, step in enumerate(spec.grid.step or ()):
+    for i, step in enumerate(spec.grid.step):
         if step > scenario.gait.steps:
             problems.append(
                 (
@@ -262,7 +273,7 @@ def load_sweep_spec(path: Path) -> LoadedSweep:
                     f"step {step} does not exist; the base gait has {scenario.gait.steps} steps",
                 )
             )
-    if scenario.model != "walker" and spec.grid.ground is not None:
+    if scenario.model != "walker" and spec.grid.ground:
         problems.append(
             (
                 ("grid", "ground"),

@@ -1,0 +1,361 @@
+"""Push-recovery sweeps: spec errors, cases, resume, executors agree, LIPM batch = single runs."""
+
+from __future__ import annotations
+
+import csv
+import re
+from collections.abc import Callable, Iterator, Sequence
+from pathlib import Path
+from typing import TypeVar
+
+import pytest
+from typer.testing import CliRunner
+
+from walker_sim.cli.app import app
+from walker_sim.runner import run_scenario
+from walker_sim.scenario import load_scenario
+from walker_sim.sweep.cases import expand_cases
+from walker_sim.sweep.execute import (
+    DaskExecutor,
+    ProcessExecutor,
+    SerialExecutor,
+    SweepSummary,
+    run_sweep,
+)
+from walker_sim.sweep.lipm_batch import BATCH_METRICS
+from walker_sim.sweep.results import RESULTS_FILE, case_row, read_rows
+from walker_sim.sweep.spec import SweepSpecError, load_sweep_spec
+
+ROOT = Path(__file__).resolve().parents[1]
+LIPM_BASE = ROOT / "scenarios" / "lipm" / "nominal_ecps.yaml"
+
+J = TypeVar("J")
+R = TypeVar("R")
+
+# A short full-body walk: two steps and a 1 s stand (4.6 s simulated).
+SHORT_WALK = """\
+name: short_walk
+model: walker
+gait:
+  steps: 2
+  step_length_m: 0.25
+  step_width_m: 0.205
+  step_period_s: 1.2
+  double_support_s: 0.36
+  initial_double_support_s: 1.2
+  final_stand_s: 1.0
+controller:
+  sagittal: {law: ecps}
+  lateral: {law: ecpt}
+walker:
+  ik_solver: daqp
+  ground: {kind: rigid}
+expect:
+  fall: false
+"""
+
+# A gentle and a hard forward push in step 1's single support.
+WALKER_SPEC = """\
+base: base.yaml
+grid:
+  force_n: [20, 400]
+  direction_deg: [0]
+  phase: [0.5]
+  duration_s: [0.1]
+  step: [1]
+"""
+
+LIPM_SPEC = f"""\
+base: {LIPM_BASE}
+grid:
+  force_n: [0, 60, 120, 180, 240, 300, 360, 420]
+  direction_deg: [0, 90, 180, 270]
+  phase: [0.1, 0.5, 0.9]
+  duration_s: [0.2]
+  step: [3]
+  controller:
+    - {{name: ecps, sagittal: {{law: ecps}}, lateral: {{law: ecps}}}}
+    - {{name: cps, sagittal: {{law: cps}}, lateral: {{law: cps}}}}
+    - {{name: ecpt, sagittal: {{law: ecpt}}, lateral: {{law: ecpt}}}}
+"""
+
+
+class CountingExecutor:
+    """Serial, counting the cases it was given."""
+
+    def __init__(self) -> None:
+        self.jobs = 0
+
+    def map_unordered(self, fn: Callable[[J], R], jobs: Sequence[J]) -> Iterator[R]:
+        self.jobs += len(jobs)
+        return SerialExecutor().map_unordered(fn, jobs)
+
+
+def _spec(folder: Path, text: str, name: str = "spec.yaml") -> Path:
+    folder.mkdir(parents=True, exist_ok=True)
+    path = folder / name
+    path.write_text(text)
+    return path
+
+
+def _error(tmp_path: Path, text: str) -> str:
+    (tmp_path / "base.yaml").write_text(SHORT_WALK)
+    path = _spec(tmp_path, text)
+    with pytest.raises(SweepSpecError) as info:
+        load_sweep_spec(path)
+    return str(info.value).replace(str(tmp_path), "<tmp>")
+
+
+# -- spec validation ------------------------------------------------------------------------------
+
+
+def test_unknown_grid_key_names_line_column_and_nearest_key(tmp_path: Path) -> None:
+    assert _error(tmp_path, "base: base.yaml\ngrid:\n  forces_n: [10]\n") == (
+        "<tmp>/spec.yaml:2:1: grid.force_n: required key is missing\n"
+        "<tmp>/spec.yaml:3:3: grid.forces_n: unknown key 'forces_n'; did you mean 'force_n'? "
+        "(valid keys: controller, direction_deg, duration_s, force_n, ground, phase, step)"
+    )
+
+
+def test_phase_out_of_range_points_at_the_value(tmp_path: Path) -> None:
+    text = "base: base.yaml\ngrid:\n  force_n: [10]\n  phase: [0.5, 1.0]\n"
+    assert _error(tmp_path, text) == (
+        "<tmp>/spec.yaml:4:16: grid.phase[1]: Input should be less than 1 (got 1.0)"
+    )
+
+
+def test_missing_base_scenario(tmp_path: Path) -> None:
+    assert _error(tmp_path, "base: missing.yaml\ngrid:\n  force_n: [10]\n") == (
+        "<tmp>/spec.yaml:1:1: base: no such scenario file '<tmp>/missing.yaml'"
+    )
+
+
+def test_push_step_beyond_the_base_gait(tmp_path: Path) -> None:
+    text = "base: base.yaml\ngrid:\n  force_n: [10]\n  step: [1, 3]\n"
+    assert _error(tmp_path, text) == (
+        "<tmp>/spec.yaml:4:13: grid.step[1]: step 3 does not exist; the base gait has 2 steps"
+    )
+
+
+def test_repeated_axis_value(tmp_path: Path) -> None:
+    assert _error(tmp_path, "base: base.yaml\ngrid:\n  force_n: [10, 20, 10]\n") == (
+        "<tmp>/spec.yaml:3:3: grid.force_n: lists a value more than once: [10.0]"
+    )
+
+
+def test_bad_law_in_a_controller_pair(tmp_path: Path) -> None:
+    text = (
+        "base: base.yaml\ngrid:\n  force_n: [10]\n  controller:\n"
+        "    - {name: a, sagittal: {law: ecps}, lateral: {law: cpx}}\n"
+    )
+    assert _error(tmp_path, text) == (
+        "<tmp>/spec.yaml:5:50: grid.controller[0].lateral.law: Input should be 'cps', 'cpt', "
+        "'ecps', 'ecpt' or 'open_loop' (got 'cpx')"
+    )
+
+
+def test_ground_axis_needs_a_walker_base(tmp_path: Path) -> None:
+    text = f"base: {LIPM_BASE}\ngrid:\n  force_n: [10]\n  ground: [lawn]\n"
+    assert _error(tmp_path, text) == (
+        "<tmp>/spec.yaml:4:3: grid.ground: ground applies to model: walker only, "
+        "the base is model: lipm"
+    )
+
+
+def test_invalid_base_scenario_chains_its_own_errors(tmp_path: Path) -> None:
+    (tmp_path / "bad.yaml").write_text("model: walker\nexpect: {fall: false}\ngait: {stepz: 3}\n")
+    message = _error(tmp_path, "base: bad.yaml\ngrid:\n  force_n: [10]\n")
+    assert message.startswith(
+        "<tmp>/spec.yaml:1:1: base: the base scenario does not validate:\n"
+        "<tmp>/bad.yaml:3:8: gait.stepz: unknown key 'stepz'; did you mean 'steps'?"
+    )
+
+
+def test_cli_reports_spec_errors_with_exit_code_2(tmp_path: Path) -> None:
+    path = _spec(tmp_path, "base: missing.yaml\ngrid:\n  force_n: [10]\n")
+    result = CliRunner().invoke(app, ["sweep", str(path), "--out", str(tmp_path / "out")])
+    assert result.exit_code == 2
+    assert "base: no such scenario file" in result.output
+
+
+# -- cases ----------------------------------------------------------------------------------------
+
+
+def test_case_ids_and_documents(tmp_path: Path) -> None:
+    (tmp_path / "base.yaml").write_text(SHORT_WALK)
+    text = WALKER_SPEC.replace("direction_deg: [0]", "direction_deg: [0, 90]")
+    cases = expand_cases(load_sweep_spec(_spec(tmp_path, text)))
+    assert [c.case_id for c in cases] == [
+        "base_rigid_s1_f20_d0_p0.5_t0.1",
+        "base_rigid_s1_f20_d90_p0.5_t0.1",
+        "base_rigid_s1_f400_d0_p0.5_t0.1",
+        "base_rigid_s1_f400_d90_p0.5_t0.1",
+    ]
+    scenario = cases[3].scenario()
+    assert scenario.name == cases[3].case_id
+    (push,) = scenario.pushes
+    assert push.force_n == (0.0, 400.0, 0.0)  # 90 deg is +y, exactly
+    assert push.duration_s == 0.1
+    assert (push.start.step, push.start.phase) == (1, 0.5)
+    assert cases[3].impulse_n_s == pytest.approx(40.0)
+    assert scenario.controller.lateral.law == "ecpt"
+    assert scenario.gait.steps == 2
+
+
+# -- a tiny full-body sweep -----------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def walker_sweep(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, SweepSummary, str]:
+    folder = tmp_path_factory.mktemp("walker_sweep")
+    (folder / "base.yaml").write_text(SHORT_WALK)
+    sweep = load_sweep_spec(_spec(folder, WALKER_SPEC))
+    summary = run_sweep(sweep, folder / "serial", SerialExecutor())
+    return folder, summary, (folder / "serial" / RESULTS_FILE).read_text()
+
+
+def test_full_body_sweep_table(walker_sweep: tuple[Path, SweepSummary, str]) -> None:
+    folder, summary, table = walker_sweep
+    assert (summary.total, summary.ran, summary.reused, summary.failures) == (2, 2, 0, [])
+    rows = list(csv.DictReader(table.splitlines()))
+    assert [r["case_id"] for r in rows] == [
+        "base_rigid_s1_f20_d0_p0.5_t0.1",
+        "base_rigid_s1_f400_d0_p0.5_t0.1",
+    ]
+    gentle, hard = rows
+    # 2 N s is a nudge for a 46 kg robot; 40 N s (0.87 m/s of CoM velocity) knocks it over.
+    assert gentle["fell"] == "false" and gentle["fall_reason"] == ""
+    assert hard["fell"] == "true" and float(hard["fall_time_s"]) > 1.2 + 0.36
+    assert (gentle["impulse_n_s"], hard["impulse_n_s"]) == ("2.0", "40.0")
+    assert summary.heatmaps == [folder / "serial" / "heatmap_base.png"]
+    assert summary.heatmaps[0].stat().st_size > 0
+
+
+def test_case_file_reproduces_its_row(walker_sweep: tuple[Path, SweepSummary, str]) -> None:
+    folder, _, table = walker_sweep
+    row = next(r for r in csv.DictReader(table.splitlines()) if r["fell"] == "true")
+    case_file = folder / "serial" / "cases" / f"{row['case_id']}.yaml"
+    result = CliRunner().invoke(app, ["run", str(case_file), "--out", str(folder / "rerun")])
+    assert result.exit_code == 1, result.output  # the case expects no fall; it falls
+    match = re.search(r"fell at ([0-9.]+) s \((.*?)\) \|", result.output)
+    assert match is not None, result.output
+    assert float(match.group(1)) == pytest.approx(float(row["fall_time_s"]), abs=5e-4)
+    assert match.group(2) == row["fall_reason"]
+
+
+def test_resume_runs_only_the_missing_case(walker_sweep: tuple[Path, SweepSummary, str]) -> None:
+    folder, _, table = walker_sweep
+    out = folder / "resume"
+    out.mkdir()
+    lines = table.splitlines(keepends=True)
+    # The header, the first row, and half of the second: as if killed while writing it.
+    (out / RESULTS_FILE).write_text(lines[0] + lines[2] + lines[1][:40])
+    executor = CountingExecutor()
+    sweep = load_sweep_spec(folder / "spec.yaml")
+    summary = run_sweep(sweep, out, executor, heatmaps=False)
+    assert (executor.jobs, summary.ran, summary.reused) == (1, 1, 1)
+    assert (out / RESULTS_FILE).read_text() == table
+    again = CountingExecutor()
+    summary = run_sweep(sweep, out, again, heatmaps=False)
+    assert (again.jobs, summary.ran, summary.reused) == (0, 0, 2)
+
+
+def test_two_workers_give_the_same_table(walker_sweep: tuple[Path, SweepSummary, str]) -> None:
+    folder, _, table = walker_sweep
+    sweep = load_sweep_spec(folder / "spec.yaml")
+    run_sweep(sweep, folder / "pool", ProcessExecutor(2), heatmaps=False)
+    assert (folder / "pool" / RESULTS_FILE).read_text() == table
+
+
+def test_dask_cluster_gives_the_same_table(walker_sweep: tuple[Path, SweepSummary, str]) -> None:
+    distributed = pytest.importorskip("dask.distributed")
+    folder, _, table = walker_sweep
+    sweep = load_sweep_spec(folder / "spec.yaml")
+    with distributed.LocalCluster(
+        n_workers=1, threads_per_worker=1, processes=False, dashboard_address=None
+    ) as cluster:
+        run_sweep(sweep, folder / "dask", DaskExecutor(cluster.scheduler_address), heatmaps=False)
+    assert (folder / "dask" / RESULTS_FILE).read_text() == table
+
+
+# -- LIPM sweeps ----------------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def lipm_sweep(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, SweepSummary]:
+    folder = tmp_path_factory.mktemp("lipm_sweep")
+    sweep = load_sweep_spec(_spec(folder, LIPM_SPEC))
+    return folder, run_sweep(sweep, folder / "out", heatmaps=False)
+
+
+def test_lipm_batch_matches_single_runs(lipm_sweep: tuple[Path, SweepSummary]) -> None:
+    folder, summary = lipm_sweep
+    assert summary.total == summary.ran == 8 * 4 * 3 * 3
+    rows = read_rows(folder / "out" / RESULTS_FILE)
+    assert len(rows) == summary.total
+    fell = [r["fell"] == "true" for r in rows]
+    assert any(fell) and not all(fell)  # the grid spans the recovery limit
+    for row in rows[::9]:  # every 9th case through the scenario runner (32 single runs)
+        loaded = load_scenario(folder / "out" / "cases" / f"{row['case_id']}.yaml")
+        outcome, _ = run_scenario(loaded, None)
+        assert row["fell"] == str(outcome.fell).lower(), row["case_id"]
+        assert row["captured"] == str(outcome.captured).lower(), row["case_id"]
+        if outcome.fell:
+            assert float(row["fall_time_s"]) == pytest.approx(outcome.fall_time_s, abs=1e-12)
+        for name in BATCH_METRICS:
+            if name not in outcome.metrics:
+                assert row[name] == "", (row["case_id"], name)
+                continue
+            value = outcome.metrics[name]
+            assert float(row[name]) == pytest.approx(value, rel=1e-9, abs=1e-12), name
+
+
+def test_lipm_zero_push_is_the_nominal_walk(lipm_sweep: tuple[Path, SweepSummary]) -> None:
+    folder, _ = lipm_sweep
+    for row in read_rows(folder / "out" / RESULTS_FILE):
+        if row["force_n"] == "0.0":
+            assert row["fell"] == "false" and row["captured"] == "true", row["case_id"]
+            assert float(row["max_cp_error_m"]) < 1e-9
+
+
+def test_lipm_same_spec_same_table(lipm_sweep: tuple[Path, SweepSummary]) -> None:
+    folder, _ = lipm_sweep
+    again = run_sweep(load_sweep_spec(folder / "spec.yaml"), folder / "again", heatmaps=False)
+    assert again.ran == again.total
+    first = (folder / "out" / RESULTS_FILE).read_text()
+    assert (folder / "again" / RESULTS_FILE).read_text() == first
+
+
+def test_lipm_resume_after_a_torn_row(lipm_sweep: tuple[Path, SweepSummary]) -> None:
+    folder, summary = lipm_sweep
+    out = folder / "torn"
+    out.mkdir()
+    table = (folder / "out" / RESULTS_FILE).read_text()
+    lines = table.splitlines(keepends=True)
+    (out / RESULTS_FILE).write_text("".join(lines[:101]) + lines[101][:25])
+    resumed = run_sweep(load_sweep_spec(folder / "spec.yaml"), out, heatmaps=False)
+    assert (resumed.reused, resumed.ran) == (100, summary.total - 100)
+    assert (out / RESULTS_FILE).read_text() == table
+
+
+def test_changed_base_reruns_its_cases(tmp_path: Path) -> None:
+    base = tmp_path / "base.yaml"
+    base.write_text(LIPM_BASE.read_text())
+    spec = _spec(tmp_path, "base: base.yaml\ngrid:\n  force_n: [0, 100]\n  step: [3]\n")
+    first = run_sweep(load_sweep_spec(spec), tmp_path / "out", heatmaps=False)
+    assert first.ran == 2
+    base.write_text(LIPM_BASE.read_text().replace("law: ecps}", "law: cps}", 1))
+    second = run_sweep(load_sweep_spec(spec), tmp_path / "out", heatmaps=False)
+    assert (second.ran, second.reused, second.stale_rows) == (2, 0, 2)
+
+
+def test_case_row_columns_follow_the_outcome(lipm_sweep: tuple[Path, SweepSummary]) -> None:
+    folder, _ = lipm_sweep
+    sweep = load_sweep_spec(folder / "spec.yaml")
+    case = expand_cases(sweep)[0]
+    outcome, _ = run_scenario(
+        load_scenario(folder / "out" / "cases" / f"{case.case_id}.yaml"), None
+    )
+    row = case_row(case, outcome)
+    assert row["case_id"] == case.case_id == outcome.name
+    assert row["scenario_sha256"] == case.text_sha256

@@ -1,0 +1,18 @@
+description: >-
+  The paper's robot experiment (Sec. IV.B) as written: open loop in x, CPT with dT = 0.05 T_step in y, on the lawn. In this simulation an open-loop sagittal axis diverges within a few steps (the CP error grows by e^{omega T_step} ~ 100 per step with nothing to correct it), so the walk falls.
+model: walker
+gait:
+  steps: 6
+  step_length_m: 0.25
+  step_width_m: 0.205
+  step_period_s: 1.2
+  double_support_s: 0.36
+  initial_double_support_s: 1.2
+  final_stand_s: 3.0
+controller:
+  sagittal: {law: open_loop}
+  lateral: {law: cpt, dt_step_fraction: 0.05}
+walker:
+  ground: {kind: lawn}
+expect:
+  fall: true

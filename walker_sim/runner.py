@@ -3,9 +3,10 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Protocol
 
 from walker_sim.logs.recorder import Recorder
 from walker_sim.scenario import ExpectConfig, LoadedScenario
@@ -53,18 +54,23 @@ def judge(outcome: RunOutcome, expect: ExpectConfig) -> Verdict:
     return Verdict(passed=not mismatches, mismatches=tuple(mismatches))
 
 
-ModelRunner = Callable[[LoadedScenario, Recorder | None], RunOutcome]
+class PreparedRun(Protocol):
+    """A scenario set up and checked against its model, ready to run (no file written yet)."""
+
+    def run(self, recorder: Recorder | None) -> RunOutcome: ...
 
 
-def _model_runner(model: str) -> ModelRunner:
+def prepare_run(loaded: LoadedScenario) -> PreparedRun:
+    """Load the model and check everything the scenario names (raises InputError) before any
+    log is opened, so bad input never leaves a half-written file."""
     # Imported lazily: a LIPM run must not pay for importing MuJoCo and Pinocchio.
-    if model == "lipm":
-        from walker_sim.lipm.scenario_run import run_lipm_scenario
+    if loaded.scenario.model == "lipm":
+        from walker_sim.lipm.scenario_run import prepare_lipm_run
 
-        return run_lipm_scenario
-    from walker_sim.control.scenario_run import run_walker_scenario
+        return prepare_lipm_run(loaded)
+    from walker_sim.control.scenario_run import prepare_walker_run
 
-    return run_walker_scenario
+    return prepare_walker_run(loaded)
 
 
 def run_metadata(loaded: LoadedScenario) -> dict[str, str]:
@@ -95,12 +101,12 @@ def verdict_metadata(outcome: RunOutcome, verdict: Verdict) -> dict[str, str]:
 
 def run_scenario(loaded: LoadedScenario, log_path: Path | None) -> tuple[RunOutcome, Verdict]:
     """Run one validated scenario, logging to `log_path` when given."""
-    runner = _model_runner(loaded.scenario.model)
+    prepared = prepare_run(loaded)
     if log_path is None:
-        outcome = runner(loaded, None)
+        outcome = prepared.run(None)
         return outcome, judge(outcome, loaded.scenario.expect)
     with Recorder(log_path, run_metadata(loaded)) as recorder:
-        outcome = runner(loaded, recorder)
+        outcome = prepared.run(recorder)
         verdict = judge(outcome, loaded.scenario.expect)
         recorder.finish(verdict_metadata(outcome, verdict))
     return outcome, verdict

@@ -3,9 +3,9 @@
 The paper's plan keeps the reference ZMP piecewise constant: at touchdown it jumps to the new foot.
 A real robot moves its ZMP there only as fast as it can shift its weight (50-100 ms on the Walker),
 and with T_step = 1.2 s the plan puts the CP within millimetres of the new foot at touchdown, so
-that lag opens a CP error of several centimetres at every step. Here the reference ZMP moves linearly
-from the old stance foot to the new one over the double support (Englsberger et al. 2015, "CDS"),
-then stays on the stance foot. The same closed forms hold piece by piece: for a ZMP
+that lag opens a CP error of several centimetres at every step. Here the reference ZMP moves
+linearly from the old stance foot to the new one over the double support (Englsberger et al.
+2015, "CDS"), then stays on the stance foot. The same closed forms hold piece by piece: for a ZMP
 p(τ) = p_0 + ṗ τ, ξ(τ) = p(τ) + ṗ/ω + e^{ωτ}(ξ_0 − p_0 − ṗ/ω) and
 x(τ) = p(τ) + c_1 e^{ωτ} + c_2 e^{−ωτ}, c_1 = (ξ_0 − p_0 − ṗ/ω)/2, c_2 = x_0 − p_0 − c_1.
 The end-of-step CPs follow by backward recursion from the final rest point, as in the plan.

@@ -98,14 +98,19 @@ def build_plan(
     return plan_from_footholds(gait, footholds, omega)
 
 
-def run_walker_scenario(loaded: LoadedScenario, recorder: Recorder | None) -> RunOutcome:
+def prepare_walker_run(loaded: LoadedScenario, profile: bool = False) -> WalkerRun:
+    """Model, scene, plan and controller for a scenario; raises InputError on bad names."""
     scenario = loaded.scenario
     cfg = scenario.walker
     mjcf = _mjcf_path(loaded)
     robot = load_walker(mjcf)
     ground = ground_preset(cfg.ground.kind, cfg.ground.roughness_m, scenario.seed)
     scene = build_scene(ground, mjcf, cfg.physics_timestep_s)
-    return WalkerRun(scenario, robot, scene, recorder).run()
+    return WalkerRun(scenario, robot, scene, profile=profile)
+
+
+def run_walker_scenario(loaded: LoadedScenario, recorder: Recorder | None) -> RunOutcome:
+    return prepare_walker_run(loaded).run(recorder)
 
 
 class WalkerRun:
@@ -116,13 +121,12 @@ class WalkerRun:
         scenario: Scenario,
         robot: WalkerModel,
         scene: Scene,
-        recorder: Recorder | None,
         profile: bool = False,
     ) -> None:
         self.scenario = scenario
         self.robot = robot
         self.scene = scene
-        self.recorder = recorder
+        self.recorder: Recorder | None = None
         cfg = scenario.walker
         self.model = scene.mj_model
         self.data = mujoco.MjData(self.model)
@@ -192,8 +196,6 @@ class WalkerRun:
         # Per-tick seconds in each of STAGES (profile runs only).
         self.stage_s = np.zeros((self.n_ticks, len(STAGES)) if profile else (0, len(STAGES)))
         self.ticks_run = 0
-        if recorder is not None:
-            self._register_channels(recorder)
 
     # -- logging --------------------------------------------------------------------------------
 
@@ -365,7 +367,11 @@ class WalkerRun:
 
     # -- the loop -------------------------------------------------------------------------------
 
-    def run(self) -> RunOutcome:
+    def run(self, recorder: Recorder | None = None) -> RunOutcome:
+        """Walk the scenario once (a WalkerRun is used for one run only)."""
+        self.recorder = recorder
+        if recorder is not None:
+            self._register_channels(recorder)
         model, data, robot = self.model, self.data, self.robot
         controller, estimator = self.controller, self.estimator
         fall: Fall | None = None

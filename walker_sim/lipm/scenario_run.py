@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
 
-from walker_sim.core.footsteps import FootstepPlan, plan_footsteps
+from walker_sim.core.capture_point import LawSpec
+from walker_sim.core.footsteps import FootstepPlan, GaitParams, plan_footsteps
 from walker_sim.lipm.simulator import LipmParams, LipmPush, LipmResult, LipmSeries, simulate
 from walker_sim.logs.recorder import Recorder, object_schema, seconds_to_ns
 from walker_sim.runner import RunOutcome
@@ -86,17 +88,50 @@ def _metrics(result: LipmResult, series: LipmSeries, plan: FootstepPlan) -> dict
     return metrics
 
 
-def run_lipm_scenario(loaded: LoadedScenario, recorder: Recorder | None) -> RunOutcome:
+@dataclass(frozen=True)
+class LipmRun:
+    """A LIPM scenario checked and planned, ready to simulate."""
+
+    scenario: Scenario
+    params: LipmParams
+    gait: GaitParams
+    plan: FootstepPlan
+    law_x: LawSpec
+    law_y: LawSpec
+    pushes: tuple[LipmPush, ...]
+
+    def run(self, recorder: Recorder | None = None) -> RunOutcome:
+        return _run(self, recorder)
+
+
+def prepare_lipm_run(loaded: LoadedScenario) -> LipmRun:
     scenario = loaded.scenario
     params = lipm_params(scenario)
     gait = gait_params(scenario.gait, scenario.lipm.foot_length_m, scenario.lipm.foot_width_m)
     plan = plan_footsteps(gait, params.omega_per_s)
+    return LipmRun(
+        scenario=scenario,
+        params=params,
+        gait=gait,
+        plan=plan,
+        law_x=law_spec(scenario.controller.sagittal),
+        law_y=law_spec(scenario.controller.lateral),
+        pushes=tuple(lipm_pushes(scenario, plan)),
+    )
+
+
+def run_lipm_scenario(loaded: LoadedScenario, recorder: Recorder | None) -> RunOutcome:
+    return prepare_lipm_run(loaded).run(recorder)
+
+
+def _run(prepared: LipmRun, recorder: Recorder | None) -> RunOutcome:
+    scenario, params, plan = prepared.scenario, prepared.params, prepared.plan
     result = simulate(
-        gait,
+        prepared.gait,
         params,
-        law_spec(scenario.controller.sagittal),
-        law_spec(scenario.controller.lateral),
-        lipm_pushes(scenario, plan),
+        prepared.law_x,
+        prepared.law_y,
+        prepared.pushes,
         n_runs=1,
         record=True,
         plan=plan,

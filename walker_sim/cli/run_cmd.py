@@ -21,7 +21,7 @@ from walker_sim.scenario import LoadedScenario, iter_scenario_files, json_schema
 
 EXIT_OK, EXIT_MISMATCH, EXIT_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
 
-DEFAULT_SCENARIO = Path("scenarios/lipm/nominal_ecps.yaml")
+DEFAULT_SCENARIO = Path("scenarios/walker/nominal_ecpt_lawn.yaml")
 
 
 def _load_all(paths: list[Path]) -> list[LoadedScenario]:

@@ -113,6 +113,7 @@ class KinematicEstimator:
         self._imu_rot_in_pelvis = imu_in_pelvis.rotation.copy()
         self._anchor_foot = 1
         self._anchor_world_m = np.zeros(3)
+        self._has_estimate = False
         self._wrenches = np.zeros((2, 6))
         self._sole_rot = np.zeros((2, 3, 3))
         self._rot = np.zeros(9)
@@ -126,6 +127,7 @@ class KinematicEstimator:
         """Anchor on `anchor_foot` (0 left, 1 right) with its sole centre at the given position."""
         self._anchor_foot = anchor_foot
         self._anchor_world_m[:] = anchor_sole_world_m
+        self._has_estimate = False  # no sole positions to re-anchor from before the first update
 
     def switch_anchor(self, new_anchor_foot: int) -> None:
         """Re-anchor on another foot at the position the current estimate gives it."""
@@ -152,7 +154,11 @@ class KinematicEstimator:
             robot.foot_wrench_in_sole(data, i, self._wrenches[i])
         other = 1 - self._anchor_foot
         f_anchor, f_other = self._wrenches[self._anchor_foot, 2], self._wrenches[other, 2]
-        if f_other > self._min_force and f_other > self._switch_ratio * f_anchor:
+        if (
+            self._has_estimate
+            and f_other > self._min_force
+            and f_other > self._switch_ratio * f_anchor
+        ):
             self.switch_anchor(other)
 
         pin.forwardKinematics(model, pdata, q)
@@ -173,6 +179,7 @@ class KinematicEstimator:
             est.sole_position_m[i] = placement.translation
             self._sole_rot[i] = placement.rotation
         est.foot_force_z_n[:] = self._wrenches[:, 2]
+        self._has_estimate = True
         est.zmp_valid, est.total_force_z_n = zmp_from_wrenches(
             self._wrenches, est.sole_position_m, self._sole_rot, self._min_force, est.zmp_xy_m
         )

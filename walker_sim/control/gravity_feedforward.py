@@ -6,9 +6,11 @@ ground early. Commanding q_cmd = q_ref + τ_g/k_p, with τ_g the joint torques t
 configuration still against gravity, removes that sag.
 
 τ_g solves the static equilibrium of the floating base, g(q) = J_c^T λ + S^T τ. With one foot in
-contact the six base rows fix the contact wrench, J_b^T λ = g_b; with two, the equilibria of each
-foot alone are blended by the measured share of the vertical load (a convex combination of
-equilibria is an equilibrium).
+contact the six base rows fix the contact wrench, J_b^T λ = g_b. With two, the base rows and the
+planned split of the vertical load, f_z,left = α (f_z,left + f_z,right), leave the wrenches
+underdetermined; the minimum-norm solution is taken, which loads the legs without squeezing them
+against each other (a blend of the two one-foot equilibria would, by some 20 N m at hip and ankle
+roll).
 """
 
 from __future__ import annotations
@@ -43,11 +45,21 @@ class GravityFeedforward:
         gravity = pin.computeGeneralizedGravity(model, data, q_pin)
         pin.computeJointJacobians(model, data, q_pin)
         pin.updateFramePlacements(model, data)
-        self._tau[:] = 0.0
-        for foot, share in enumerate(load_share):
-            if share <= 0.0:
-                continue
-            jac = pin.getFrameJacobian(model, data, self._frames[foot], _LOCAL)
-            wrench = np.linalg.solve(jac[:, 0:6].T, gravity[0:6])
-            self._tau += share * (gravity[6:] - jac[:, 6:].T @ wrench)
+        loaded = [foot for foot in (0, 1) if load_share[foot] > 0.0]
+        jacs = [pin.getFrameJacobian(model, data, self._frames[foot], _LOCAL) for foot in loaded]
+        self._tau[:] = gravity[6:]
+        if len(loaded) == 1:
+            wrench = np.linalg.solve(jacs[0][:, 0:6].T, gravity[0:6])
+            self._tau -= jacs[0][:, 6:].T @ wrench
+            return self._tau
+        alpha = load_share[0]
+        a = np.zeros((7, 12))
+        a[0:6, 0:6] = jacs[0][:, 0:6].T
+        a[0:6, 6:12] = jacs[1][:, 0:6].T
+        a[6, 2] = 1.0 - alpha  # (1 − α) f_z,left − α f_z,right = 0
+        a[6, 8] = -alpha
+        b = np.zeros(7)
+        b[0:6] = gravity[0:6]
+        wrenches = np.linalg.lstsq(a, b, rcond=None)[0]
+        self._tau -= jacs[0][:, 6:].T @ wrenches[0:6] + jacs[1][:, 6:].T @ wrenches[6:12]
         return self._tau

@@ -1,0 +1,125 @@
+"""Full-body walking pieces: estimator vs MuJoCo truth, gravity feedforward, eq. (9), determinism."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import pytest
+
+from walker_sim.control.estimator import GroundTruth, KinematicEstimator
+from walker_sim.control.gravity_feedforward import GravityFeedforward
+from walker_sim.control.zmp_control import ZmpController
+from walker_sim.core.lipm import lipm_omega_per_s
+from walker_sim.robot import names
+from walker_sim.robot.walker import load_walker, q_pin_from_mj
+from walker_sim.runner import run_scenario
+from walker_sim.scenario import LoadedScenario, parse_scenario
+from walker_sim.sim.scene import build_scene
+
+
+@pytest.fixture(scope="module")
+def standing():
+    robot = load_walker()
+    scene = build_scene("rigid")
+    data = mujoco.MjData(scene.mj_model)
+    key = mujoco.mj_name2id(scene.mj_model, mujoco.mjtObj.mjOBJ_KEY, names.KEYFRAME_WALK_READY)
+    mujoco.mj_resetDataKeyframe(scene.mj_model, data, key)
+    mujoco.mj_forward(scene.mj_model, data)
+    return robot, scene, data
+
+
+def test_estimator_matches_ground_truth_standing_and_pushed(standing) -> None:
+    robot, scene, data = standing
+    data = mujoco.MjData(scene.mj_model)
+    key = mujoco.mj_name2id(scene.mj_model, mujoco.mjtObj.mjOBJ_KEY, names.KEYFRAME_WALK_READY)
+    mujoco.mj_resetDataKeyframe(scene.mj_model, data, key)
+    mujoco.mj_forward(scene.mj_model, data)
+    omega = lipm_omega_per_s(0.668)
+    estimator = KinematicEstimator(robot, omega)
+    estimator.reset(1, data.site_xpos[robot.right_foot.sole_site_id].copy())
+    truth = GroundTruth(robot, omega, scene.floor_geom_id, scene.foot_geom_ids)
+    for _ in range(500):
+        mujoco.mj_step(scene.mj_model, data)
+    est, gt = estimator.update(data), truth.update(scene.mj_model, data)
+    np.testing.assert_allclose(est.com_m, gt.com_m, atol=2e-3)
+    np.testing.assert_allclose(est.zmp_xy_m, gt.zmp_xy_m, atol=3e-3)
+    assert abs(est.total_force_z_n - 46.0 * 9.81) < 40.0  # the feet's own weight is not seen
+    data.xfrc_applied[robot.pelvis_body_id, 0] = 60.0
+    worst = np.zeros(3)
+    for _ in range(200):
+        mujoco.mj_step(scene.mj_model, data)
+        est, gt = estimator.update(data), truth.update(scene.mj_model, data)
+        worst = np.maximum(
+            worst,
+            [
+                np.abs(est.com_m - gt.com_m).max(),
+                np.abs(est.cp_xy_m - gt.cp_xy_m).max(),
+                np.abs(est.zmp_xy_m - gt.zmp_xy_m).max(),
+            ],
+        )
+    assert gt.com_vel_m_s[0] > 0.05  # the push moved the robot
+    assert worst[0] < 3e-3 and worst[1] < 1e-2 and worst[2] < 1.5e-2, worst
+
+
+def _hold_error(robot, scene, with_feedforward: bool) -> float:
+    model = scene.mj_model
+    data = mujoco.MjData(model)
+    key = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_KEY, names.KEYFRAME_WALK_READY)
+    mujoco.mj_resetDataKeyframe(model, data, key)
+    q_key = data.qpos[robot.joint_qpos_adr].copy()
+    target = q_key.copy()
+    if with_feedforward:
+        ff = GravityFeedforward(robot)
+        tau = ff.torques(q_pin_from_mj(data.qpos.copy()), (0.5, 0.5))
+        target = q_key + tau / ff.stiffness_nm_per_rad
+    robot.ctrl_from_q_joints(target, out=data.ctrl)
+    for _ in range(1000):
+        mujoco.mj_step(model, data)
+    leg = robot.leg_joint_index
+    return float(np.abs(data.qpos[robot.joint_qpos_adr] - q_key)[leg].max())
+
+
+def test_gravity_feedforward_removes_the_servo_sag(standing) -> None:
+    robot, scene, _ = standing
+    without = _hold_error(robot, scene, with_feedforward=False)
+    with_ff = _hold_error(robot, scene, with_feedforward=True)
+    assert without > 3e-3  # the sag is real: a few milliradians at the knees
+    assert with_ff < 0.2 * without, (with_ff, without)
+
+
+def test_eq9_moves_the_com_shift_towards_the_measured_zmp() -> None:
+    control = ZmpController(gain=1.0, mass_kg=46.0, com_height_m=0.668, period_s=1e-3)
+    for _ in range(50):
+        control.update(np.array([0.02, -0.01]), np.zeros(2), 46.0 * 9.81)
+    # Measured ZMP ahead (x) and right (y) of the desired one: the CoM reference accelerates
+    # the same way, which a position-controlled robot answers with a ZMP back towards p_d.
+    assert control.shift_vel_xy_m_s[0] > 0.0 and control.shift_vel_xy_m_s[1] < 0.0
+    expected_acc = 1.0 * 9.81 / 0.668 * 0.02
+    assert abs(control.shift_vel_xy_m_s[0] - expected_acc * 0.05) < 0.1 * expected_acc * 0.05
+
+
+SHORT_WALK = """\
+model: walker
+gait: {steps: 2, step_length_m: 0.2, step_width_m: 0.205, step_period_s: 1.2,
+       double_support_s: 0.36, initial_double_support_s: 1.2, final_stand_s: 1.0}
+controller: {sagittal: {law: ecps}, lateral: {law: ecpt}}
+walker: {ground: {kind: lawn}}
+pushes:
+  - {force_n: [20, 10, 0], duration_s: 0.1, start: {step: 2, phase: 0.5}}
+log: {rate_hz: 100}
+expect: {fall: false}
+"""
+
+
+@pytest.mark.slow
+def test_same_scenario_gives_the_same_log_bit_for_bit(tmp_path: Path) -> None:
+    loaded = LoadedScenario(parse_scenario(SHORT_WALK, "short.yaml", "short"), None, SHORT_WALK)
+    outcome_a, verdict = run_scenario(loaded, tmp_path / "a.mcap")
+    outcome_b, _ = run_scenario(loaded, tmp_path / "b.mcap")
+    assert verdict.passed, verdict.mismatches
+    assert outcome_a == outcome_b
+    assert (tmp_path / "a.mcap").read_bytes() == (tmp_path / "b.mcap").read_bytes()
+    pushes = [e for e in outcome_a.events if "push_start" in e]
+    assert len(pushes) == 1 and "impulse 2.24 N s" in pushes[0]

@@ -1,4 +1,4 @@
-"""Full-body walking pieces: estimator vs MuJoCo truth, gravity feedforward, eq. (9), determinism."""
+"""Full-body walking pieces: estimator vs truth, gravity feedforward, eq. (9), determinism."""
 
 from __future__ import annotations
 

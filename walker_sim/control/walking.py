@@ -254,8 +254,8 @@ class WalkingController:
                 share = (0.0, 1.0) if sample.swing_foot == 0 else (1.0, 0.0)
             else:
                 share = self._load_share(sample, out.zmp_applied_xy_m)
-            tau = self.gravity.torques(q, share)
-            self.q_joints_target += tau / self.gravity.stiffness_nm_per_rad
+            tau_g = self.gravity.torques(q, share)
+            self.q_joints_target += tau_g / self.gravity.stiffness_nm_per_rad
         if self.timed:
             t3 = time.perf_counter()
             timing = self.ik.timing

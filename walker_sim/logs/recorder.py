@@ -141,7 +141,7 @@ class Recorder:
         self._last_flush_ns = t_ns
 
     def event(self, t_ns: int, kind: str, message: str, level: str = "info", **fields: Any) -> None:
-        """An event (push, touchdown, fall, ...): on ``/events`` and Foxglove's log panel; flushed."""
+        """An event (push, touchdown, fall, ...): on ``/events`` and the log panel; flushed."""
         payload = {"kind": kind, "message": message, "t_s": t_ns / NS_PER_S, **fields}
         _check_finite(payload, EVENTS_TOPIC)
         self._channels[EVENTS_TOPIC].log(payload, log_time=t_ns)

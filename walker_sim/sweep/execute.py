@@ -97,6 +97,11 @@ class SerialExecutor:
             yield fn(job)
 
 
+#: Imported once by the fork server, so that each worker starts with MuJoCo, Pinocchio and the
+#: controller loaded (imports only: no model or simulator state is forked).
+FORKSERVER_PRELOAD = ("walker_sim.sweep.execute", "walker_sim.control.scenario_run")
+
+
 class ProcessExecutor:
     """Local worker processes, started by forkserver (no fork of a process holding MuJoCo)."""
 
@@ -108,6 +113,9 @@ class ProcessExecutor:
 
     def map_unordered(self, fn: Callable[[J], R], jobs: Sequence[J]) -> Iterator[R]:
         context = multiprocessing.get_context(self.start_method)
+        if self.start_method == "forkserver":
+            # Takes effect when the fork server starts (the first pool of this process).
+            context.set_forkserver_preload(list(FORKSERVER_PRELOAD))  # type: ignore[attr-defined]
         pool = ProcessPoolExecutor(max_workers=self.workers, mp_context=context)
         try:
             # A bounded window of submitted jobs: an interrupt cancels little, memory stays flat.

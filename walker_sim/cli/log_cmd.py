@@ -90,6 +90,8 @@ def info_lines(summary: LogSummary, events_shown: int | None) -> list[str]:
     tally = ", ".join(f"{n} {kind}" for kind, n in sorted(kinds.items(), key=lambda kv: -kv[1]))
     if not events:
         lines.append("events: none")
+    elif not shown:
+        lines.append(f"events ({tally}; --all-events to list them)")
     elif len(shown) < len(events):
         lines.append(f"events ({tally}; the first {len(shown)}, --all-events for all):")
     else:

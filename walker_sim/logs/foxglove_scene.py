@@ -36,6 +36,7 @@ from walker_sim.plots import palette
 if TYPE_CHECKING:
     from walker_sim.logs.recorder import Recorder
     from walker_sim.robot.walker import FootModel
+    from walker_sim.sim.pushes import ScheduledPush
 
 SCENE_TOPIC = "/scene"
 TF_TOPIC = "/tf"
@@ -107,6 +108,19 @@ def sole_footprint_xy_m(data: mujoco.MjData, foot: FootModel) -> FloatArray:
     hx, hy = float(foot.sole_half_size_m[0]), float(foot.sole_half_size_m[1])
     local = np.array([[hx, hy], [-hx, hy], [-hx, -hy], [hx, -hy]])
     return centre[:2] + local @ rot[:2, :2].T
+
+
+def push_arrows(
+    data: mujoco.MjData, pushes: Sequence[ScheduledPush]
+) -> list[tuple[FloatArray, FloatArray]]:
+    """(application point in the world [m], force in the world [N]) of each push in `pushes`
+    (e.g. ``PushApplier.active_forces()``), for :attr:`Markers.pushes`."""
+    arrows = []
+    for push in pushes:
+        rotation = data.xmat[push.body_id].reshape(3, 3)
+        point_world_m = data.xpos[push.body_id] + rotation @ push.point_in_body_m
+        arrows.append((point_world_m, np.asarray(push.force_world_n, dtype=float)))
+    return arrows
 
 
 def _color(rgb: VecLike, alpha: float = 1.0) -> fm.Color:

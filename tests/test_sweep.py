@@ -178,6 +178,25 @@ def test_cli_reports_spec_errors_with_exit_code_2(tmp_path: Path) -> None:
     assert "base: no such scenario file" in result.output
 
 
+def test_cli_takes_workers_or_dask_not_both(tmp_path: Path) -> None:
+    path = _spec(tmp_path, f"base: {LIPM_BASE}\ngrid:\n  force_n: [10]\n")
+    args = ["sweep", str(path), "--out", str(tmp_path / "out"), "--workers", "2"]
+    result = CliRunner().invoke(app, [*args, "--dask", "tcp://127.0.0.1:1"])
+    assert result.exit_code == 2
+    assert "error: give either --workers or --dask, not both" in result.output
+
+
+def test_cli_lipm_sweep(tmp_path: Path) -> None:
+    path = _spec(tmp_path, f"base: {LIPM_BASE}\ngrid:\n  force_n: [100, 400]\n  step: [3]\n")
+    out = tmp_path / "out"
+    result = CliRunner().invoke(app, ["sweep", str(path), "--out", str(out)])
+    assert result.exit_code == 0, result.output
+    assert f"2 cases: 2 run, 0 reused from {out / RESULTS_FILE}" in result.output
+    assert f"heat map: {out / 'heatmap_base.png'}" in result.output
+    result = CliRunner().invoke(app, ["sweep", str(path), "--out", str(out)])
+    assert f"2 cases: 0 run, 2 reused from {out / RESULTS_FILE}" in result.output
+
+
 # -- cases ----------------------------------------------------------------------------------------
 
 

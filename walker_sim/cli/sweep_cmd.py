@@ -63,6 +63,11 @@ def register(app: typer.Typer) -> None:
         except InputError as exc:
             typer.echo(f"error: {exc}", err=True)
             raise typer.Exit(EXIT_INPUT) from None
+        if loaded.base.scenario.model == "lipm" and not logs and (dask is not None or workers > 1):
+            typer.echo(
+                "note: LIPM cases run vectorised in this process; --workers/--dask are not used",
+                err=True,
+            )
         executor: Executor
         if dask is not None:
             executor = DaskExecutor(dask)

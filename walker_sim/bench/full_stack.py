@@ -139,14 +139,9 @@ def _time_bare(scene: Scene, n_steps: int) -> float:
 
 
 def _walker_run(
-    loaded: LoadedScenario,
-    robot: WalkerModel,
-    scene: Scene,
-    ticks: int,
-    recorder: Recorder | None = None,
-    profile: bool = False,
+    loaded: LoadedScenario, robot: WalkerModel, scene: Scene, ticks: int, profile: bool = False
 ) -> WalkerRun:
-    run = WalkerRun(loaded.scenario, robot, scene, recorder, profile=profile)
+    run = WalkerRun(loaded.scenario, robot, scene, profile=profile)
     run.n_ticks = min(run.n_ticks, ticks)
     return run
 
@@ -154,7 +149,7 @@ def _walker_run(
 def _time_full(loaded: LoadedScenario, robot: WalkerModel, scene: Scene, ticks: int) -> float:
     run = _walker_run(loaded, robot, scene, ticks)
     t0 = time.perf_counter()
-    run.run()
+    run.run(None)
     elapsed = time.perf_counter() - t0
     return elapsed * ticks / max(run.ticks_run, 1)
 
@@ -162,10 +157,10 @@ def _time_full(loaded: LoadedScenario, robot: WalkerModel, scene: Scene, ticks: 
 def _time_logged(
     loaded: LoadedScenario, robot: WalkerModel, scene: Scene, ticks: int, folder: Path
 ) -> float:
+    run = _walker_run(loaded, robot, scene, ticks)
     with Recorder(folder / "bench.mcap", run_metadata(loaded)) as recorder:
-        run = _walker_run(loaded, robot, scene, ticks, recorder)
         t0 = time.perf_counter()
-        run.run()
+        run.run(recorder)
         recorder.finish({"status": "benchmark"})
         elapsed = time.perf_counter() - t0
     return elapsed * ticks / max(run.ticks_run, 1)
@@ -208,10 +203,10 @@ def bench_full_stack(
             full.append(_time_full(loaded, robot, scene, ticks))
             logged.append(_time_logged(loaded, robot, scene, ticks, Path(tmp)))
         # With the recorder, so that the logging stage is measured too (every log tick).
+        profiled = _walker_run(loaded, robot, scene, ticks, profile=True)
         with Recorder(Path(tmp) / "profile.mcap", run_metadata(loaded)) as recorder:
-            profiled = _walker_run(loaded, robot, scene, ticks, recorder, profile=True)
             t0 = time.perf_counter()
-            profiled.run()
+            profiled.run(recorder)
             profiled_s = time.perf_counter() - t0
             recorder.finish({"status": "benchmark"})
     stage_s = profiled.stage_s[: profiled.ticks_run]

@@ -12,6 +12,7 @@ import pytest
 from typer.testing import CliRunner
 
 from walker_sim.cli.app import app
+from walker_sim.errors import InputError
 from walker_sim.runner import run_scenario
 from walker_sim.scenario import load_scenario
 from walker_sim.sweep.cases import expand_cases
@@ -219,6 +220,19 @@ def test_case_ids_and_documents(tmp_path: Path) -> None:
     assert cases[3].impulse_n_s == pytest.approx(40.0)
     assert scenario.controller.lateral.law == "ecpt"
     assert scenario.gait.steps == 2
+
+
+def test_bad_push_body_stops_the_sweep_naming_the_case(tmp_path: Path) -> None:
+    (tmp_path / "base.yaml").write_text(SHORT_WALK)
+    spec = "base: base.yaml\ngrid:\n  force_n: [20]\n  step: [1]\npush: {body: no_such_body}\n"
+    sweep = load_sweep_spec(_spec(tmp_path, spec))
+    with pytest.raises(InputError) as info:
+        run_sweep(sweep, tmp_path / "out")
+    case_file = tmp_path / "out" / "cases" / "base_rigid_s1_f20_d0_p0.5_t0.1.yaml"
+    assert str(info.value).startswith(
+        f"case base_rigid_s1_f20_d0_p0.5_t0.1 ({case_file}): InputError: pushes[0].body: "
+        "no body 'no_such_body' in the model (bodies: pelvis, "
+    )
 
 
 # -- a tiny full-body sweep -----------------------------------------------------------------------

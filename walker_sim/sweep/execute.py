@@ -16,6 +16,7 @@ rows whose case id and scenario hash match and runs the rest. Full-body cases go
 from __future__ import annotations
 
 import multiprocessing
+import traceback
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from dataclasses import dataclass, field
@@ -80,6 +81,9 @@ def run_case(job: CaseJob) -> CaseResult:
         return CaseResult(case.case_id, None, f"{type(exc).__name__}: {exc}", input_error=True)
     except WalkerSimError as exc:
         return CaseResult(case.case_id, None, f"{type(exc).__name__}: {exc}")
+    except Exception as exc:  # a bug in one case must not end a long sweep: report it, go on
+        trace = traceback.format_exc(limit=-8)
+        return CaseResult(case.case_id, None, f"internal error: {exc!r}\n{trace}")
     return CaseResult(case.case_id, case_row(case, outcome))
 
 
@@ -264,7 +268,8 @@ def run_sweep(
                         record(result.row)
                         continue
                     if result.input_error:
-                        raise InputError(f"case {result.case_id}: {result.error}")
+                        where = case_dir / f"{result.case_id}.yaml"
+                        raise InputError(f"case {result.case_id} ({where}): {result.error}")
                     summary.failures.append((result.case_id, result.error))
                     count += 1
                     if progress is not None:

@@ -371,6 +371,35 @@ def test_lipm_resume_after_a_torn_row(lipm_sweep: tuple[Path, SweepSummary]) -> 
     assert (out / RESULTS_FILE).read_text() == table
 
 
+def test_a_case_that_hits_a_bug_is_reported_and_retried(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import walker_sim.runner
+
+    real = walker_sim.runner.run_scenario
+
+    def flaky(loaded, log_path):  # type: ignore[no-untyped-def]
+        if loaded.scenario.name.startswith("base_s3_f100_"):
+            raise RuntimeError("boom")
+        return real(loaded, log_path)
+
+    spec = _spec(tmp_path, f"base: {LIPM_BASE}\ngrid:\n  force_n: [0, 100]\n  step: [3]\n")
+    sweep = load_sweep_spec(spec)
+    # With logs, LIPM cases run one by one through the executor, as full-body cases do.
+    monkeypatch.setattr(walker_sim.runner, "run_scenario", flaky)
+    first = run_sweep(sweep, tmp_path / "out", logs=True, heatmaps=False)
+    assert first.ran == 1
+    assert [case_id for case_id, _ in first.failures] == ["base_s3_f100_d0_p0.5_t0.1"]
+    assert first.failures[0][1].startswith("internal error: RuntimeError('boom')")
+    monkeypatch.setattr(walker_sim.runner, "run_scenario", real)
+    second = run_sweep(sweep, tmp_path / "out", logs=True, heatmaps=False)
+    assert (second.ran, second.reused, second.failures) == (1, 1, [])
+    assert sorted(p.name for p in (tmp_path / "out" / "logs").iterdir()) == [
+        "base_s3_f0_d0_p0.5_t0.1.mcap",
+        "base_s3_f100_d0_p0.5_t0.1.mcap",
+    ]
+
+
 def test_changed_base_reruns_its_cases(tmp_path: Path) -> None:
     base = tmp_path / "base.yaml"
     base.write_text(LIPM_BASE.read_text())

@@ -8,9 +8,12 @@ Layout of the output folder::
     heatmap_<controller>.png
 
 While the sweep runs, ``results.csv`` grows by one flushed row per finished case; a rerun reuses
-rows whose case id and scenario hash match and runs the rest. Full-body cases go to an
-:class:`Executor`; LIPM cases run in batches of the vectorised simulator in this process (with
-``logs=True`` they run one by one through the executor instead, as only single runs log).
+rows whose case id and scenario hash match and runs the rest. The hash covers the case's scenario
+text, not walker_sim's code: after changing the controller, sweep into a fresh folder.
+
+Full-body cases go to an :class:`Executor`; LIPM cases run in batches of the vectorised simulator
+in this process (with ``logs=True`` they run one by one through the executor instead, as only
+single runs log).
 """
 
 from __future__ import annotations
@@ -141,7 +144,12 @@ class ProcessExecutor:
 
 
 class DaskExecutor:
-    """A Dask cluster at `address` (``tcp://host:8786``, or a LocalCluster's address)."""
+    """A Dask cluster at `address` (``tcp://host:8786``, or a LocalCluster's address).
+
+    Workers get the case's scenario text, not its file; they need walker_sim installed, and a
+    scenario's robot file (``walker.mjcf``, made absolute) and log paths must exist for them:
+    on a remote cluster, a shared filesystem at the same paths.
+    """
 
     def __init__(self, address: str) -> None:
         self.address = address

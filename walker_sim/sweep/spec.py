@@ -12,12 +12,14 @@ combination of the axes is one case, the base scenario with one push (its own pu
       step: [3]                        # push step index (1-based); default: the middle step
       ground: [rigid, lawn]            # model: walker only; default: the base's ground
       controller:                      # (sagittal, lateral) law pairs; default: the base's
-        - {name: ecps_ecpt, sagittal: {law: ecps}, lateral: {law: ecpt}}
+        - {name: ecps-ecpt, sagittal: {law: ecps}, lateral: {law: ecpt}}
         - {name: cps, sagittal: {law: cps}, lateral: {law: cps}}
     push: {body: pelvis, point_in_body_m: [0, 0, 0]}
 
-Unknown keys are errors; every error names ``file:line:column`` and the key path, as scenario
-errors do (the YAML machinery of :mod:`walker_sim.scenario` is reused).
+Only ``force_n`` is required; a missing or empty axis takes its default (shown above). Controller
+names are letters, digits and '-' ('_' separates the parts of case ids). Unknown keys are errors;
+every error names ``file:line:column`` and the key path, as scenario errors do (the YAML machinery
+of :mod:`walker_sim.scenario` is reused).
 """
 
 from __future__ import annotations

@@ -28,6 +28,7 @@ _COMMAND_MODULES = (
     "walker_sim.cli.plot_cmd",
     "walker_sim.cli.bench_cmd",
     "walker_sim.cli.sweep_cmd",
+    "walker_sim.cli.robot_cmd",
 )
 
 

@@ -1,0 +1,1 @@
+"""Analyses over many runs: push-recovery thresholds."""

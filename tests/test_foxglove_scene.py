@@ -19,6 +19,7 @@ from mcap.reader import make_reader
 
 from walker_sim.errors import SimulationDiverged
 from walker_sim.logs.foxglove_scene import (
+    MARKER_LIFT_M,
     Markers,
     SceneLogger,
     arrow_quat_xyzw,
@@ -305,7 +306,7 @@ def test_markers_in_the_world_frame(logged: dict[str, Any]) -> None:
     ref, est = first["capture_point"]["spheres"]
     assert _get(ref["pose"]["position"], "xy") == list(drawn.cp_ref_xy_m)
     assert _get(est["pose"]["position"], "xy") == list(drawn.cp_est_xy_m)
-    assert ref["pose"]["position"]["z"] == pytest.approx(0.002)  # just above the ground
+    assert ref["pose"]["position"]["z"] == pytest.approx(MARKER_LIFT_M)  # over the soles
     zmp_colours = {tuple(sorted(c["color"].items())) for c in first["zmp"]["cylinders"]}
     assert len(zmp_colours) == 3  # desired, applied, measured are told apart
     (polygon,) = first["support_polygon"]["lines"]

@@ -153,3 +153,103 @@ def test_plot_command_on_logs_it_cannot_draw(tmp_path: Path) -> None:
         2,
         f"error: {empty}: nothing to plot (no /com, /cp or /zmp messages)\n",
     )
+
+
+# -- video ---------------------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def walker_log(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """0.3 s of the real Walker standing in the scene, logged as a full-body run would."""
+    import mujoco
+
+    from walker_sim.logs.foxglove_scene import Markers, SceneLogger, sole_footprint_xy_m
+    from walker_sim.robot import names
+    from walker_sim.robot.walker import load_walker
+    from walker_sim.sim.scene import build_scene
+
+    robot = load_walker()
+    model = build_scene("rigid").mj_model
+    data = mujoco.MjData(model)
+    mujoco.mj_resetDataKeyframe(
+        model, data, mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_KEY, names.KEYFRAME_WALK_READY)
+    )
+    mujoco.mj_forward(model, data)
+    yaml = (REPO / "scenarios" / "walker" / "nominal_ecps_rigid.yaml").read_text()
+    path = tmp_path_factory.mktemp("walker") / "stand.mcap"
+    meta = {"scenario_name": "stand", "model": "walker", "scenario_yaml": yaml, "seed": "0"}
+    with Recorder(path, meta) as rec:
+        rec.add_channel("/com", object_schema(["est_x_m", "est_y_m", "est_z_m"]))
+        rec.add_channel("/support", {"type": "object"})
+        scene = SceneLogger(rec, model)
+        scene.log_static(0)
+        for tick in range(31):
+            com = data.subtree_com[robot.pelvis_body_id].copy()
+            feet = [sole_footprint_xy_m(data, f) for f in robot.feet]
+            t_ns = tick * 10_000_000
+            rec.log("/com", t_ns, {"est_x_m": com[0], "est_y_m": com[1], "est_z_m": com[2]})
+            hull = np.array([feet[0][0], feet[0][1], feet[1][2], feet[1][3]])
+            rec.log(
+                "/support",
+                t_ns,
+                {"polygon_x_m": hull[:, 0].tolist(), "polygon_y_m": hull[:, 1].tolist()},
+            )
+            scene.log_tick(
+                t_ns,
+                data,
+                Markers(
+                    com_m=com,
+                    cp_ref_xy_m=com[:2],
+                    cp_est_xy_m=com[:2],
+                    zmp_desired_xy_m=com[:2],
+                    zmp_applied_xy_m=com[:2],
+                    zmp_measured_xy_m=com[:2],
+                    support_polygon_xy_m=hull,
+                    footprints=feet,
+                ),
+            )
+            for _ in range(10):
+                mujoco.mj_step(model, data)
+        rec.finish({"status": "passed"})
+    return path
+
+
+def test_video_frames_show_the_robot_and_its_com(walker_log: Path) -> None:
+    pytest.importorskip("imageio")
+    from walker_sim.render.video import RenderError, VideoSettings, iter_frames
+
+    settings = VideoSettings(width=320, height=240)
+    try:
+        ((t_s, image),) = list(iter_frames(walker_log, settings, times_s=[0.15]))
+    except RenderError as exc:  # no OpenGL on this machine
+        pytest.skip(str(exc))
+    assert t_s == 0.15 and image.shape == (240, 320, 3)
+    rgb = image / 255.0
+    robot = (np.abs(rgb - 0.75).max(axis=-1) < 0.12).sum()  # the light grey robot
+    com = (np.abs(rgb - np.asarray(palette.COM_RGB)).max(axis=-1) < 0.15).sum()
+    support = (np.abs(rgb - np.asarray(palette.SUPPORT_EDGE_RGB)).max(axis=-1) < 0.15).sum()
+    assert robot > 2_000 and com > 10 and support > 50
+
+
+def test_render_command_writes_an_mp4(walker_log: Path, tmp_path: Path) -> None:
+    imageio = pytest.importorskip("imageio.v2")
+    out = tmp_path / "stand.mp4"
+    result = CliRunner().invoke(
+        app,
+        ["render", str(walker_log), "--mp4", str(out), "--width", "160", "--height", "128"]
+        + ["--fps", "10"],
+    )
+    if result.exit_code == 3:
+        pytest.skip(result.stderr)
+    assert (result.exit_code, result.stdout) == (0, f"wrote {out} (4 frames, 0.30 s)\n")
+    frames = [frame for frame in imageio.get_reader(out)]  # list() would ask for an endless len
+    assert len(frames) == 4 and frames[0].shape == (128, 160, 3)
+
+
+def test_render_refuses_logs_without_a_robot(push_log: Path) -> None:
+    result = CliRunner().invoke(app, ["render", str(push_log), "--mp4", "x.mp4"])
+    assert (result.exit_code, result.stderr) == (
+        2,
+        f"error: {push_log}: a 'lipm' run has no robot to render (only full-body 'walker' "
+        "runs do)\n",
+    )

@@ -53,8 +53,9 @@ PLANE_THICKNESS_M = 0.01
 HFIELD_MAX_SAMPLES = 96
 #: MuJoCo geom groups 0-2 are visible by default; higher groups usually hold collision geoms.
 VISIBLE_GEOM_GROUPS = 3
-#: Ground-level markers float this far above ``Markers.ground_z_m`` so the floor does not hide them.
-MARKER_LIFT_M = 0.002
+#: Ground-level markers float this far above ``Markers.ground_z_m`` [m]: just over the Walker's
+#: 3 cm sole plates, which would hide them otherwise.
+MARKER_LIFT_M = 0.035
 
 FloatArray = np.ndarray
 VecLike = Sequence[float] | np.ndarray

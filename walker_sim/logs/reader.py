@@ -600,3 +600,115 @@ def _check_summary(path: Path, streamed: int) -> list[str]:
             f"{streamed}"
         ]
     return []
+
+
+# -- body poses from /tf -------------------------------------------------------------------------
+
+
+@dataclass
+class BodyPoses:
+    """Poses of named frames in ``world`` over time, from ``foxglove.FrameTransforms`` messages.
+
+    `positions_m` is (n, frames, 3); `quats_wxyz` is (n, frames, 4) in MuJoCo's (w, x, y, z) order
+    (Foxglove's (x, y, z, w) reordered). A frame missing from a message keeps NaN there.
+    """
+
+    t_s: np.ndarray
+    frames: tuple[str, ...]
+    positions_m: np.ndarray
+    quats_wxyz: np.ndarray
+
+
+def _wire_fields(buf: bytes) -> Iterator[tuple[int, int, Any]]:
+    """(field number, wire type, value) of a protobuf message: varints as int, the rest bytes."""
+    i, n = 0, len(buf)
+    while i < n:
+        key, i = _wire_varint(buf, i)
+        number, wire = key >> 3, key & 7
+        value: int | bytes
+        if wire == 0:
+            value, i = _wire_varint(buf, i)
+        elif wire == 1:
+            value, i = buf[i : i + 8], i + 8
+        elif wire == 2:
+            size, i = _wire_varint(buf, i)
+            value, i = buf[i : i + size], i + size
+        elif wire == 5:
+            value, i = buf[i : i + 4], i + 4
+        else:
+            raise ValueError(f"unsupported protobuf wire type {wire}")
+        yield number, wire, value
+
+
+def _wire_varint(buf: bytes, i: int) -> tuple[int, int]:
+    shift = value = 0
+    while True:
+        byte = buf[i]
+        i += 1
+        value |= (byte & 0x7F) << shift
+        if not byte & 0x80:
+            return value, i
+        shift += 7
+
+
+def _doubles(buf: bytes, count: int) -> list[float]:
+    """A Vector3 (count 3) or Quaternion (count 4): fields 1..count, doubles, zeros omitted."""
+    out = [0.0] * count
+    for number, wire, value in _wire_fields(buf):
+        if wire == 1 and 1 <= number <= count:
+            out[number - 1] = struct.unpack("<d", value)[0]
+    return out
+
+
+def read_body_poses(path: Path | str, topic: str = "/tf") -> BodyPoses:
+    """Every ``foxglove.FrameTransforms`` message on `topic`, decoded (no protobuf package needed:
+    the fields are those of the public Foxglove schema: FrameTransforms.transforms = 1;
+    FrameTransform child_frame_id = 3, translation = 4, rotation = 5; Vector3 x, y, z = 1-3;
+    Quaternion x, y, z, w = 1-4).
+
+    Raises LogFileError when the log has no such messages.
+    """
+    path = Path(path)
+    times: list[int] = []
+    samples: list[dict[str, tuple[list[float], list[float]]]] = []
+    frames: dict[str, None] = {}
+    for _, t_ns, data in iter_messages(path, {topic}):
+        sample: dict[str, tuple[list[float], list[float]]] = {}
+        try:
+            for number, wire, transform in _wire_fields(data):
+                if number != 1 or wire != 2:
+                    continue
+                child, position, quat_xyzw = "", [0.0] * 3, [0.0, 0.0, 0.0, 1.0]
+                for n, w, value in _wire_fields(transform):
+                    if n == 3 and w == 2:
+                        child = value.decode("utf-8")
+                    elif n == 4 and w == 2:
+                        position = _doubles(value, 3)
+                    elif n == 5 and w == 2:
+                        quat_xyzw = _doubles(value, 4)
+                x, y, z, qw = quat_xyzw
+                sample[child] = (position, [qw, x, y, z])
+                frames[child] = None
+        except (ValueError, IndexError, struct.error) as exc:
+            raise LogFileError(
+                f"{path}: {topic} message at {t_ns / NS_PER_S:.3f} s does not decode as "
+                f"foxglove.FrameTransforms: {exc}"
+            ) from exc
+        times.append(t_ns)
+        samples.append(sample)
+    if not samples:
+        raise LogFileError(f"{path}: no {topic} messages (body transforms) in the log")
+    names = tuple(frames)
+    positions = np.full((len(samples), len(names), 3), np.nan)
+    quats = np.full((len(samples), len(names), 4), np.nan)
+    index = {name: k for k, name in enumerate(names)}
+    for i, sample in enumerate(samples):
+        for name, (position, quat) in sample.items():
+            positions[i, index[name]] = position
+            quats[i, index[name]] = quat
+    return BodyPoses(
+        t_s=np.asarray(times, dtype=np.int64) / NS_PER_S,
+        frames=names,
+        positions_m=positions,
+        quats_wxyz=quats,
+    )

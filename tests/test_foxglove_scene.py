@@ -23,6 +23,7 @@ from walker_sim.logs.foxglove_scene import (
     Markers,
     SceneLogger,
     arrow_quat_xyzw,
+    push_arrows,
     sole_footprint_xy_m,
 )
 from walker_sim.logs.recorder import Recorder
@@ -429,3 +430,46 @@ def test_every_geom_type_becomes_a_primitive(tmp_path: Path) -> None:
     assert len(mesh["data"]) == 84 + 50 * 4  # header, count, four 50-byte triangles
     (capsule_cylinder,) = [c for c in body["cylinders"] if c["pose"]["position"].get("x")]
     assert capsule_cylinder["size"] == pytest.approx({"x": 0.1, "y": 0.1, "z": 0.4})
+
+
+def test_read_body_poses_round_trip(tmp_path: Path) -> None:
+    from walker_sim.logs.reader import read_body_poses
+
+    model, data = _stepped()
+    path = tmp_path / "poses.mcap"
+    expected = []
+    with Recorder(path, {}) as rec:
+        logger = SceneLogger(rec, model)
+        for tick in range(3):
+            logger.log_tick(tick * 10_000_000, data, _markers(data))
+            expected.append((data.xpos[1:].copy(), data.xquat[1:].copy()))
+            for _ in range(20):
+                mujoco.mj_step(model, data)
+        rec.finish({"status": "passed"})
+    poses = read_body_poses(path)
+    assert poses.frames == logger.body_frames[1:]
+    np.testing.assert_array_equal(poses.t_s, [0.0, 0.01, 0.02])
+    for k, (xpos, xquat) in enumerate(expected):
+        np.testing.assert_array_equal(poses.positions_m[k], xpos)
+        np.testing.assert_array_equal(poses.quats_wxyz[k], xquat)
+
+
+def test_push_arrows_start_at_the_application_point() -> None:
+    from walker_sim.sim.pushes import ScheduledPush
+
+    model, data = _stepped()
+    pelvis = int(mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, names.PELVIS_BODY))
+    push = ScheduledPush(
+        index=0,
+        body_name=names.PELVIS_BODY,
+        body_id=pelvis,
+        start_time_s=0.0,
+        duration_s=0.1,
+        force_world_n=np.array([0.0, 50.0, 0.0]),
+        point_in_body_m=np.array([0.0, 0.0, 0.1]),
+    )
+    ((point, force),) = push_arrows(data, [push])
+    np.testing.assert_allclose(
+        point, data.xpos[pelvis] + data.xmat[pelvis].reshape(3, 3) @ [0.0, 0.0, 0.1]
+    )
+    np.testing.assert_array_equal(force, [0.0, 50.0, 0.0])

@@ -215,7 +215,6 @@ def walker_log(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 
 def test_video_frames_show_the_robot_and_its_com(walker_log: Path) -> None:
-    pytest.importorskip("imageio")
     from walker_sim.render.video import RenderError, VideoSettings, iter_frames
 
     settings = VideoSettings(width=320, height=240)

@@ -11,15 +11,17 @@ import mujoco
 import numpy as np
 
 from walker_sim.control.estimator import GroundTruth, KinematicEstimator, StateEstimate
+from walker_sim.control.step_adjustment import StepAdjuster, StepAdjustmentParams
 from walker_sim.control.walking import WalkingController, WalkingParams, initial_q_pin
 from walker_sim.core.footsteps import Foothold, FootstepPlan, default_footholds, plan_from_footholds
 from walker_sim.core.lipm import lipm_omega_per_s
 from walker_sim.errors import IKError, SimulationDiverged
+from walker_sim.logs.foxglove_scene import Markers, SceneLogger, push_arrows, sole_footprint_xy_m
 from walker_sim.logs.recorder import Recorder, object_schema, seconds_to_ns
 from walker_sim.robot import names
 from walker_sim.robot.walker import WalkerModel, load_walker
 from walker_sim.runner import RunOutcome
-from walker_sim.scenario import LoadedScenario, Scenario
+from walker_sim.scenario import LoadedScenario, Scenario, StepAdjustmentConfig
 from walker_sim.scenario_convert import gait_params, law_spec, push_start_time_s
 from walker_sim.sim.falls import Fall, FallCriteria, FallDetector
 from walker_sim.sim.ground import ground_preset
@@ -98,6 +100,18 @@ def build_plan(
     return plan_from_footholds(gait, footholds, omega)
 
 
+def step_adjustment_params(config: StepAdjustmentConfig) -> StepAdjustmentParams | None:
+    if not config.enabled:
+        return None
+    return StepAdjustmentParams(
+        max_step_length_m=config.max_step_length_m,
+        max_step_width_m=config.max_step_width_m,
+        min_step_width_m=config.min_step_width_m,
+        min_swing_time_left_s=config.min_swing_time_left_s,
+        dead_band_m=config.dead_band_m,
+    )
+
+
 def prepare_walker_run(loaded: LoadedScenario, profile: bool = False) -> WalkerRun:
     """Model, scene, plan and controller for a scenario; raises InputError on bad names."""
     scenario = loaded.scenario
@@ -154,6 +168,7 @@ class WalkerRun:
             double_support_zmp=cfg.double_support_zmp,
             zmp_margin_m=scenario.controller.zmp_margin_m,
             zmp_damping_per_s=scenario.controller.zmp_damping_per_s,
+            step_adjustment=step_adjustment_params(scenario.controller.step_adjustment),
         )
         self.controller = WalkingController(
             robot, self.plan, self.params, initial_q_pin(robot, qpos0)
@@ -190,6 +205,7 @@ class WalkerRun:
         self.monitor_every = max(1, round(MONITOR_PERIOD_S / cfg.control_period_s))
         self.use_truth = cfg.state_source == "ground_truth"
         self._last_contact = [True, True]
+        self._adjustments_reported = 0
         self.monitor = _Monitor()
         self.profile = profile
         self.controller.timed = profile
@@ -344,6 +360,22 @@ class WalkerRun:
                 "right_force_z_n": float(est.foot_force_z_n[1]),
             },
         )
+        if self.scene_logger is not None:
+            self.scene_logger.log_tick(
+                t_ns,
+                self.data,
+                Markers(
+                    com_m=est.com_m,
+                    cp_ref_xy_m=s.cp_ref_xy_m,
+                    cp_est_xy_m=est.cp_xy_m,
+                    zmp_desired_xy_m=out.zmp_desired_xy_m,
+                    zmp_applied_xy_m=out.zmp_applied_xy_m,
+                    zmp_measured_xy_m=est.zmp_xy_m,
+                    support_polygon_xy_m=vertices,
+                    footprints=[sole_footprint_xy_m(self.data, f) for f in self.robot.feet],
+                    pushes=push_arrows(self.data, self.pushes.active_forces()),
+                ),
+            )
         pelvis = self.data.xpos[self.robot.pelvis_body_id]
         rec.log(
             "/pelvis",
@@ -370,8 +402,11 @@ class WalkerRun:
     def run(self, recorder: Recorder | None = None) -> RunOutcome:
         """Walk the scenario once (a WalkerRun is used for one run only)."""
         self.recorder = recorder
+        self.scene_logger: SceneLogger | None = None
         if recorder is not None:
             self._register_channels(recorder)
+            self.scene_logger = SceneLogger(recorder, self.model)
+            self.scene_logger.log_static(0)
         model, data, robot = self.model, self.data, self.robot
         controller, estimator = self.controller, self.estimator
         fall: Fall | None = None
@@ -410,6 +445,8 @@ class WalkerRun:
                 )
                 last_segment = sample.segment_index
             self._touchdowns(t_s, est)
+            if controller.step_adjuster is not None:
+                self._adjustment_events(controller.step_adjuster)
             robot.ctrl_from_q_joints(q_target, out=data.ctrl)
             if tick % self.monitor_every == 0:
                 self._monitor(truth)
@@ -444,7 +481,9 @@ class WalkerRun:
 
     def _touchdowns(self, t_s: float, est: StateEstimate) -> None:
         for foot in range(2):
-            contact = bool(est.foot_force_z_n[foot] > 30.0)
+            # Hysteresis: touchdown above 50 N, lift-off below 15 N (events flush the log).
+            threshold = 15.0 if self._last_contact[foot] else 50.0
+            contact = bool(est.foot_force_z_n[foot] > threshold)
             if contact != self._last_contact[foot]:
                 side = "left" if foot == 0 else "right"
                 self._event(
@@ -455,6 +494,22 @@ class WalkerRun:
                     force_z_n=float(est.foot_force_z_n[foot]),
                 )
                 self._last_contact[foot] = contact
+
+    def _adjustment_events(self, adjuster: StepAdjuster) -> None:
+        for adjustment in adjuster.adjustments[self._adjustments_reported :]:
+            x, y = adjustment.landing_xy_m
+            dx, dy = adjustment.offset_from_original_xy_m
+            self._event(
+                adjustment.time_s,
+                "step_adjusted",
+                f"step {adjustment.step_index} lands at ({x:.3f}, {y:.3f}) m, "
+                f"{dx:+.3f}, {dy:+.3f} m from its plan, "
+                f"{adjustment.time_left_s:.3f} s before touchdown",
+                step=adjustment.step_index,
+                landing_xy_m=[x, y],
+                offset_xy_m=[dx, dy],
+            )
+        self._adjustments_reported = len(adjuster.adjustments)
 
     def _push_event(self, t_s: float, what: str, push: ScheduledPush) -> None:
         impulse = push.impulse_n_s
@@ -498,8 +553,10 @@ class WalkerRun:
         mon = self.monitor
         n = max(mon.samples, 1)
         pelvis = self.data.xpos[self.robot.pelvis_body_id]
-        stop_x = self.plan.final_rest_xy_m[0] + float(self.pelvis_offset_xy_m[0])
-        stop_y = self.plan.final_rest_xy_m[1] + float(self.pelvis_offset_xy_m[1])
+        # The controller's plan: with step adjustment the stop point moves with the footsteps.
+        final_rest = self.controller.plan.final_rest_xy_m
+        stop_x = final_rest[0] + float(self.pelvis_offset_xy_m[0])
+        stop_y = final_rest[1] + float(self.pelvis_offset_xy_m[1])
         final_error = math.hypot(float(pelvis[0]) - stop_x, float(pelvis[1]) - stop_y)
         metrics = {
             "max_cp_error_m": mon.cp_error_max,

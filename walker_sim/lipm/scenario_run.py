@@ -10,7 +10,9 @@ from numpy.typing import NDArray
 
 from walker_sim.core.capture_point import LawSpec
 from walker_sim.core.footsteps import FootstepPlan, GaitParams, plan_footsteps
+from walker_sim.core.zmp import foot_rectangle_xy_m
 from walker_sim.lipm.simulator import LipmParams, LipmPush, LipmResult, LipmSeries, simulate
+from walker_sim.logs.foxglove_scene import Markers, SceneLogger
 from walker_sim.logs.recorder import Recorder, object_schema, seconds_to_ns
 from walker_sim.runner import RunOutcome
 from walker_sim.scenario import LoadedScenario, Scenario
@@ -224,6 +226,9 @@ def _log(
         },
     )
     rec.add_channel("/push", object_schema(["force_x_n", "force_y_n"]))
+    scene = SceneLogger(rec, None)
+    z_com = scenario.lipm.com_height_m
+    foot = (scenario.lipm.foot_length_m, scenario.lipm.foot_width_m)
     # Reference CoM of the plan: the LIPM walked without disturbance is exactly it.
     t = series.t_s
     n = t.shape[0]
@@ -320,6 +325,23 @@ def _log(
             },
         )
         rec.log("/push", t_ns, {"force_x_n": float(push[k, 0]), "force_y_n": float(push[k, 1])})
+        com3 = np.array([com[k, 0], com[k, 1], z_com])
+        force3 = np.array([push[k, 0], push[k, 1], 0.0])
+        scene.log_tick(
+            t_ns,
+            None,
+            Markers(
+                com_m=com3,
+                cp_ref_xy_m=cp_ref[k],
+                cp_est_xy_m=cp[k],
+                zmp_desired_xy_m=zdes[k],
+                zmp_applied_xy_m=zapp[k],
+                zmp_measured_xy_m=zapp[k],
+                support_polygon_xy_m=polygon,
+                footprints=_footprints(plan, segment, foot),
+                pushes=[(com3, force3)] if active else [],
+            ),
+        )
     if result.fell[0]:
         rec.event(
             seconds_to_ns(float(result.fall_time_s[0])),
@@ -327,6 +349,28 @@ def _log(
             "CP error beyond the fall threshold",
             "error",
         )
+
+
+def _footprints(
+    plan: FootstepPlan, segment_index: int, foot_size_m: tuple[float, float]
+) -> list[NDArray[np.float64]]:
+    """Sole rectangles of the feet on the ground during a segment."""
+    segment = plan.segments[segment_index]
+    if segment.kind == "step" and segment.stance_foothold is not None:
+        holds = [segment.stance_foothold]
+    elif segment.kind == "initial_stand":
+        holds = [0, 1]
+    else:
+        holds = [len(plan.footholds) - 2, len(plan.footholds) - 1]
+    return [
+        foot_rectangle_xy_m(
+            plan.footholds[i].position_xy_m,
+            foot_size_m[0],
+            foot_size_m[1],
+            plan.footholds[i].yaw_rad,
+        )
+        for i in holds
+    ]
 
 
 def _reference_com(series: LipmSeries, plan: FootstepPlan) -> NDArray[np.float64]:

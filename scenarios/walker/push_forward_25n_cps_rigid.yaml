@@ -1,0 +1,23 @@
+description: >-
+  Forward push of 25 N for 0.2 s at mid single support of step 3 on rigid ground (cps in x, eCPT in y): below every law's threshold (docs/push_recovery_table.md).
+model: walker
+gait:
+  steps: 6
+  step_length_m: 0.25
+  step_width_m: 0.205
+  step_period_s: 1.2
+  double_support_s: 0.36
+  initial_double_support_s: 1.2
+  final_stand_s: 3.0
+controller:
+  sagittal: {law: cps}
+  lateral: {law: ecpt}
+walker:
+  ground: {kind: rigid}
+pushes:
+  - force_n: [25, 0, 0]
+    duration_s: 0.2
+    start: {step: 3, phase: 0.5}
+    body: pelvis
+expect:
+  fall: false

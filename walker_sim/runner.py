@@ -22,6 +22,8 @@ class RunOutcome:
     fall_time_s: float | None = None
     fall_reason: str = ""
     captured: bool | None = None
+    arrived: bool | None = None
+    """Full body: the pelvis ended within the tolerance of the planned stop (None: fell)."""
     diverged: bool = False
     metrics: Mapping[str, float] = field(default_factory=dict)
     events: tuple[str, ...] = ()
@@ -42,6 +44,12 @@ def judge(outcome: RunOutcome, expect: ExpectConfig) -> Verdict:
         mismatches.append(f"expected fall={expect.fall}, got fall={outcome.fell}")
     if expect.captured is not None and outcome.captured != expect.captured:
         mismatches.append(f"expected captured={expect.captured}, got captured={outcome.captured}")
+    if expect.arrived is not None and outcome.arrived != expect.arrived:
+        error = outcome.metrics.get("final_position_error_m")
+        where = f" (ended {error:.3f} m from the planned stop)" if error is not None else ""
+        mismatches.append(
+            f"expected arrived={expect.arrived}, got arrived={outcome.arrived}{where}"
+        )
     for name, bound in expect.metrics.items():
         value = outcome.metrics.get(name)
         if value is None or not math.isfinite(value):
@@ -91,6 +99,7 @@ def verdict_metadata(outcome: RunOutcome, verdict: Verdict) -> dict[str, str]:
         "fall_time_s": "" if outcome.fall_time_s is None else f"{outcome.fall_time_s:.6f}",
         "fall_reason": outcome.fall_reason,
         "captured": "" if outcome.captured is None else str(outcome.captured).lower(),
+        "arrived": "" if outcome.arrived is None else str(outcome.arrived).lower(),
         "diverged": str(outcome.diverged).lower(),
         "mismatches": "; ".join(verdict.mismatches),
     }

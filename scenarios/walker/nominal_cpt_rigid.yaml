@@ -18,5 +18,4 @@ walker:
   ground: {kind: rigid}
 expect:
   fall: false
-  metrics:
-    final_position_error_m: {max: 0.05}
+  arrived: true

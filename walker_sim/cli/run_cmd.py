@@ -56,6 +56,8 @@ def _summary_line(outcome: RunOutcome, verdict: Verdict) -> str:
         what = "walked"
         if outcome.captured is not None:
             what += ", captured" if outcome.captured else ", not captured"
+        if outcome.arrived is not None:
+            what += ", arrived" if outcome.arrived else ", stopped off the plan"
     parts = [f"{mark} {outcome.name}: {what}"]
     m = outcome.metrics
     shown = [

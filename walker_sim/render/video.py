@@ -65,9 +65,9 @@ def render_log(
 ) -> VideoReport:
     """Render the full-body run logged at `log_path` to the MP4 `out_path`."""
     s = settings if settings is not None else VideoSettings()
-    writer_module = _imageio()
     frames = iter_frames(log_path, s)
     first = next(frames)  # checks the log and the GL context before a file is created
+    writer_module = _imageio()  # after the log: a wrong input is named before a missing extra
     out_path.parent.mkdir(parents=True, exist_ok=True)
     try:
         writer = writer_module.get_writer(

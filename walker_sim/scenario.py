@@ -95,6 +95,33 @@ class LawConfig(StrictModel):
         return self
 
 
+class StepAdjustmentConfig(StrictModel):
+    """Online step adjustment (full-body model; not in the paper, off by default): when the CP
+    error cannot be absorbed within the current support, the next footstep (and every later one)
+    moves by the predicted end-of-step CP error (walker_sim.control.step_adjustment)."""
+
+    enabled: bool = False
+    max_step_length_m: Annotated[float, Field(gt=0.0, le=1.0, allow_inf_nan=False)] = 0.45
+    """Largest distance of the landing foot ahead of or behind the stance foot (its frame)."""
+    max_step_width_m: Annotated[float, Field(gt=0.0, le=1.0, allow_inf_nan=False)] = 0.40
+    """Largest lateral distance between the stance foot and the landing foot."""
+    min_step_width_m: Annotated[float, Field(gt=0.0, le=1.0, allow_inf_nan=False)] = 0.18
+    """Smallest lateral distance, to the swing foot's own side (the legs never cross)."""
+    min_swing_time_left_s: Annotated[float, Field(ge=0.0, le=5.0, allow_inf_nan=False)] = 0.10
+    """The landing point is frozen when less swing time than this is left."""
+    dead_band_m: Annotated[float, Field(ge=0.0, le=0.5, allow_inf_nan=False)] = 0.04
+    """A predicted landing offset up to this size leaves the step where it was planned."""
+
+    @model_validator(mode="after")
+    def _widths_ordered(self) -> StepAdjustmentConfig:
+        if self.min_step_width_m > self.max_step_width_m:
+            raise ValueError(
+                f"min_step_width_m ({self.min_step_width_m}) must not exceed "
+                f"max_step_width_m ({self.max_step_width_m})"
+            )
+        return self
+
+
 class ControllerConfig(StrictModel):
     """The law per axis, as in the paper's robot experiment (open loop in x, CPT/eCPT in y)."""
 
@@ -106,6 +133,7 @@ class ControllerConfig(StrictModel):
     """Damping D of the eq. (9) CoM shift, ẍ_d gets −D ẋ_d (our addition; see zmp_control)."""
     zmp_margin_m: Annotated[float, Field(ge=0.0, le=0.05, allow_inf_nan=False)] = 0.03
     """Project the desired ZMP this far inside each sole's edges (full-body model; 0: the edge)."""
+    step_adjustment: StepAdjustmentConfig = StepAdjustmentConfig()
 
 
 class LipmConfig(StrictModel):
@@ -216,6 +244,9 @@ class ExpectConfig(StrictModel):
 
     fall: bool
     captured: bool | None = None
+    """LIPM: CP inside the final support and the CoM at rest 4 s after the last touchdown."""
+    arrived: bool | None = None
+    """Full body: the pelvis ends within fall.final_position_tolerance_m of the planned stop."""
     metrics: dict[MetricName, MetricBound] = {}
 
 
@@ -249,6 +280,13 @@ class Scenario(StrictModel):
 def _cross_field_errors(scenario: Scenario) -> list[tuple[tuple[str | int, ...], str]]:
     """Checks across sections, reported at the key that is wrong."""
     errors: list[tuple[tuple[str | int, ...], str]] = []
+    if scenario.model != "walker" and scenario.controller.step_adjustment.enabled:
+        errors.append(
+            (
+                ("controller", "step_adjustment", "enabled"),
+                f"step adjustment needs model: walker, not {scenario.model!r}",
+            )
+        )
     for i, push in enumerate(scenario.pushes):
         if push.start.step is not None and push.start.step > scenario.gait.steps:
             errors.append(

@@ -12,6 +12,7 @@ Feet: step i stands on ``footholds[i]``; during its double support the other foo
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -48,10 +49,16 @@ class GaitReference:
     """Samples the plan at any time; swing trajectories are planned once per step."""
 
     def __init__(self, plan: FootstepPlan, swing_height_m: float, ground_z_m: float = 0.0) -> None:
-        self.plan = plan
         self.omega = plan.omega_per_s
         self.swing_height_m = swing_height_m
         self.ground_z_m = ground_z_m
+        self.replan(plan, {})
+        self.sample = GaitSample()
+
+    def replan(self, plan: FootstepPlan, swings: Mapping[int, SwingTrajectory]) -> None:
+        """Follow `plan` from now on; steps in `swings` (step index → trajectory) keep the given
+        swing, the others are planned from the plan's footholds (online step adjustment)."""
+        self.plan = plan
         segments = plan.segments
         start_rest = segments[0].cp_start_xy_m
         x0 = np.array(start_rest, dtype=float)
@@ -62,8 +69,10 @@ class GaitReference:
         self._swings: dict[int, SwingTrajectory] = {}
         for segment in segments:
             if segment.kind == "step":
-                self._swings[segment.index] = self._plan_swing(segment)
-        self.sample = GaitSample()
+                given = swings.get(segment.index)
+                self._swings[segment.index] = (
+                    given if given is not None else self._plan_swing(segment)
+                )
         self._side_of = [SIDE_INDEX[f.side] for f in plan.footholds]
 
     def _com_at(self, segment: Segment, x0: NDArray[np.float64], tau: float) -> NDArray[np.float64]:

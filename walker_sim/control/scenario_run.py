@@ -499,13 +499,15 @@ class WalkerRun:
         for adjustment in adjuster.adjustments[self._adjustments_reported :]:
             x, y = adjustment.landing_xy_m
             dx, dy = adjustment.offset_from_original_xy_m
+            why = "its foot landed there" if adjustment.kind == "landed" else "the predicted CP"
             self._event(
                 adjustment.time_s,
                 "step_adjusted",
-                f"step {adjustment.step_index} lands at ({x:.3f}, {y:.3f}) m, "
+                f"step {adjustment.step_index} lands at ({x:.3f}, {y:.3f}) m ({why}), "
                 f"{dx:+.3f}, {dy:+.3f} m from its plan, "
                 f"{adjustment.time_left_s:.3f} s before touchdown",
                 step=adjustment.step_index,
+                reason=adjustment.kind,
                 landing_xy_m=[x, y],
                 offset_xy_m=[dx, dy],
             )
@@ -570,14 +572,12 @@ class WalkerRun:
         reason = (
             fall.reason if fall is not None else (f"IK failure: {ik_error}" if ik_error else "")
         )
+        arrived: bool | None = None
         if not fell:
+            # Not a fall: a finished walk that stops off its plan is reported as not arrived and
+            # judged against the scenario's arrival expectation.
             metrics["final_position_error_m"] = final_error
-            if final_error > self.scenario.fall.final_position_tolerance_m:
-                fell = True
-                reason = (
-                    f"walk ended {final_error:.3f} m from the planned stop point "
-                    f"(tolerance {self.scenario.fall.final_position_tolerance_m} m)"
-                )
+            arrived = final_error <= self.scenario.fall.final_position_tolerance_m
         return RunOutcome(
             name=self.scenario.name,
             model="walker",
@@ -585,6 +585,7 @@ class WalkerRun:
             fall_time_s=(fall.time_s if fall is not None else (t_s if fell else None)),
             fall_reason=reason,
             captured=None,
+            arrived=arrived,
             metrics=metrics,
             events=tuple(mon.events),
         )

@@ -22,6 +22,7 @@ from walker_sim.control.continuous_ds import ContinuousDsReference
 from walker_sim.control.estimator import StateEstimate
 from walker_sim.control.gait_reference import GaitReference, GaitSample
 from walker_sim.control.gravity_feedforward import GravityFeedforward
+from walker_sim.control.step_adjustment import Adjustment, StepAdjuster, StepAdjustmentParams
 from walker_sim.control.zmp_control import ZmpController
 from walker_sim.core.capture_point import (
     LawSpec,
@@ -57,6 +58,7 @@ class WalkingParams:
     foot_cost: float = 1000.0
     pelvis_cost: float = 10.0
     posture_cost: float = 1e-2
+    step_adjustment: StepAdjustmentParams | None = None  # None: the paper's fixed footsteps
 
 
 def _yaw_rotation(yaw_rad: float) -> NDArray[np.float64]:
@@ -140,6 +142,11 @@ class WalkingController:
         # kinematics, IK QP assembly + solve (filled only when `timed` is set).
         self.timed = False
         self.stage_s = np.zeros(4)
+        self.step_adjuster = (
+            StepAdjuster(params.step_adjustment, self.omega)
+            if params.step_adjustment is not None
+            else None
+        )
 
     @property
     def sample(self) -> GaitSample:
@@ -176,20 +183,16 @@ class WalkingController:
         """Joint position targets [rad] (q_joints order) for this tick; a live buffer."""
         params, out = self.params, self.output
         t0 = time.perf_counter() if self.timed else 0.0
-        sample = self.reference.update(time_s)
+        sample = self._sample_reference(time_s)
+        adjuster = self.step_adjuster
+        if adjuster is not None and self._adjust_step(adjuster, time_s, sample, est):
+            sample = self._sample_reference(time_s)
         t1 = time.perf_counter() if self.timed else 0.0
         segment = self.plan.segments[sample.segment_index]
         tau = sample.time_in_segment_s
 
         # Outer loop: the CP law's desired ZMP, then the projection onto the support polygon.
         if self.continuous_ds is not None:
-            self.continuous_ds.sample(
-                time_s,
-                sample.zmp_ref_xy_m,
-                sample.cp_ref_xy_m,
-                sample.com_ref_xy_m,
-                sample.com_vel_ref_xy_m_s,
-            )
             px, py = self._feedback_law(segment, tau, sample, est)
         else:
             t_law, _ = law_step_time_s(segment, tau)
@@ -265,6 +268,58 @@ class WalkingController:
             self.stage_s[3] = solve
             self.stage_s[2] = (t3 - t2) - solve  # kinematics, integration, gravity feedforward
         return self.q_joints_target
+
+    def _sample_reference(self, time_s: float) -> GaitSample:
+        """The gait reference at `time_s`, with the continuous-DS CP, ZMP and CoM when used."""
+        sample = self.reference.update(time_s)
+        if self.continuous_ds is not None:
+            self.continuous_ds.sample(
+                time_s,
+                sample.zmp_ref_xy_m,
+                sample.cp_ref_xy_m,
+                sample.com_ref_xy_m,
+                sample.com_vel_ref_xy_m_s,
+            )
+        return sample
+
+    def _adjust_step(
+        self, adjuster: StepAdjuster, time_s: float, sample: GaitSample, est: StateEstimate
+    ) -> bool:
+        """Online step adjustment (step_adjustment module); True if the walk was re-planned."""
+        segment = self.plan.segments[sample.segment_index]
+        if segment.kind != "step":
+            return False
+        if sample.swing_foot < 0:  # double support: the foot that just landed is the stance foot
+            stance = 0 if sample.foot_foothold[0] == segment.index else 1
+            adjustment = adjuster.touchdown(
+                time_s, self.plan, segment.index, est.sole_position_m[stance]
+            )
+        else:
+            adjustment = adjuster.update(
+                time_s,
+                self.plan,
+                segment.index,
+                est.cp_xy_m,
+                sample.cp_ref_xy_m,
+                sample.zmp_ref_xy_m,
+                self._support_polygon(sample, est),
+                self.reference.swing_of(segment.index),
+                est.sole_position_m[sample.swing_foot],
+                float(est.foot_force_z_n[sample.swing_foot]),
+            )
+        if adjustment is None:
+            return False
+        self.apply_plan(adjustment)
+        return True
+
+    def apply_plan(self, adjustment: Adjustment) -> None:
+        """Walk on a re-planned footstep plan of the same timing from now on."""
+        plan = adjustment.plan
+        self.plan = plan
+        swings = {} if adjustment.swing is None else {adjustment.step_index: adjustment.swing}
+        self.reference.replan(plan, swings)
+        if self.continuous_ds is not None:
+            self.continuous_ds = ContinuousDsReference(plan, plan.gait.double_support_s)
 
     def _feedback_law(
         self, segment: Segment, tau: float, sample: GaitSample, est: StateEstimate

@@ -1,0 +1,176 @@
+"""Push-recovery thresholds: the largest push each law survives, full body and LIPM side by side.
+
+For a forward (+x) and a lateral (+y) push of `duration_s` at `phase` of step `step`'s single
+support, the largest force [N] that does not end in a fall is found by bisection to
+`resolution_n` for each law (in x, with eCPT in y as in the nominal walks) and ground. The LIPM
+column uses the same robot figures (mass, CoM height, foot, gait) with the law on both axes.
+"""
+
+from __future__ import annotations
+
+import io
+from collections.abc import Callable, Sequence
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from ruamel.yaml import YAML
+
+from walker_sim.core.capture_point import LawSpec
+from walker_sim.lipm.simulator import LipmParams, LipmPush, simulate
+from walker_sim.runner import prepare_run
+from walker_sim.scenario import LoadedScenario, parse_scenario
+from walker_sim.scenario_convert import gait_params, push_start_time_s
+
+LAWS = ("cps", "cpt", "ecps", "ecpt")
+DIRECTIONS = {"forward": (1.0, 0.0), "lateral": (0.0, 1.0)}
+
+
+@dataclass(frozen=True)
+class PushCase:
+    law: str
+    ground: str
+    direction: str
+    step: int = 3
+    phase: float = 0.5
+    duration_s: float = 0.2
+
+
+def _scenario_text(base_text: str, case: PushCase, force_n: float) -> str:
+    yaml = YAML(typ="safe")
+    doc: dict[str, Any] = yaml.load(base_text)
+    dx, dy = DIRECTIONS[case.direction]
+    doc["name"] = f"push_{case.direction}_{case.law}_{case.ground}_{force_n:g}n"
+    doc.setdefault("controller", {})["sagittal"] = {"law": case.law}
+    doc.setdefault("walker", {}).setdefault("ground", {})["kind"] = case.ground
+    doc["pushes"] = [
+        {
+            "force_n": [force_n * dx, force_n * dy, 0.0],
+            "duration_s": case.duration_s,
+            "start": {"step": case.step, "phase": case.phase},
+            "body": "pelvis",
+        }
+    ]
+    doc["expect"] = {"fall": False}
+    stream = io.StringIO()
+    yaml.dump(doc, stream)
+    return stream.getvalue()
+
+
+def walker_survives(base_text: str, case: PushCase, force_n: float) -> bool:
+    text = _scenario_text(base_text, case, force_n)
+    scenario = parse_scenario(text, "<push table>", "push")
+    outcome = prepare_run(LoadedScenario(scenario, None, text)).run(None)
+    return not outcome.fell
+
+
+def bisect_force(survives: Callable[[float], bool], hi_n: float, resolution_n: float) -> float:
+    """Largest force in [0, hi_n] that survives, to `resolution_n` (assumes monotonicity)."""
+    lo = 0.0
+    if survives(hi_n):
+        return hi_n
+    while hi_n - lo > resolution_n:
+        mid = 0.5 * (lo + hi_n)
+        if survives(mid):
+            lo = mid
+        else:
+            hi_n = mid
+    return lo
+
+
+def _walker_threshold(args: tuple[str, PushCase, float, float]) -> float:
+    base_text, case, hi_n, resolution_n = args
+    return bisect_force(lambda f: walker_survives(base_text, case, f), hi_n, resolution_n)
+
+
+def walker_thresholds(
+    base_text: str,
+    cases: Sequence[PushCase],
+    hi_n: float = 320.0,
+    resolution_n: float = 5.0,
+    workers: int = 2,
+) -> list[float]:
+    jobs = [(base_text, case, hi_n, resolution_n) for case in cases]
+    if workers <= 1:
+        return [_walker_threshold(job) for job in jobs]
+    with ProcessPoolExecutor(max_workers=workers) as pool:
+        return list(pool.map(_walker_threshold, jobs))
+
+
+def lipm_thresholds(
+    base_text: str,
+    cases: Sequence[PushCase],
+    mass_kg: float,
+    com_height_m: float,
+    foot_length_m: float,
+    foot_width_m: float,
+    hi_n: float = 320.0,
+    resolution_n: float = 0.25,
+) -> list[float]:
+    """The same pushes on the LIPM with the robot's figures, the law on both axes."""
+    base = parse_scenario(base_text, "<push table>", "push")
+    gait = gait_params(base.gait, foot_length_m, foot_width_m)
+    params = LipmParams(mass_kg=mass_kg, com_height_m=com_height_m)
+    out = []
+    for case in cases:
+        law = LawSpec(kind=case.law)  # type: ignore[arg-type]
+        probe = parse_scenario(_scenario_text(base_text, case, 1.0), "<push table>", "push")
+        from walker_sim.core.footsteps import plan_footsteps
+
+        plan = plan_footsteps(gait, params.omega_per_s)
+        start = push_start_time_s(probe.pushes[0].start, plan)
+        dx, dy = DIRECTIONS[case.direction]
+        forces = np.arange(0.0, hi_n + resolution_n, resolution_n)
+        result = simulate(
+            gait,
+            params,
+            law,
+            law,
+            [LipmPush(np.outer(forces, [dx, dy]), case.duration_s, start)],
+            plan=plan,
+        )
+        survived = forces[~result.fell]
+        out.append(float(survived.max()) if survived.size else 0.0)
+    return out
+
+
+def markdown_table(
+    cases: Sequence[PushCase], walker: Sequence[float], lipm: Sequence[float]
+) -> str:
+    lines = [
+        "| push | law (x; eCPT in y) | ground | Walker max force [N] | LIPM max force [N] |",
+        "|---|---|---|---|---|",
+    ]
+    for case, w, lp in zip(cases, walker, lipm, strict=True):
+        lines.append(
+            f"| {case.direction}, {case.duration_s} s at {case.phase:.0%} of step {case.step} "
+            f"| {case.law} | {case.ground} | {w:.0f} | {lp:.2f} |"
+        )
+    return "\n".join(lines) + "\n"
+
+
+def default_cases() -> list[PushCase]:
+    return [
+        PushCase(law=law, ground=ground, direction=direction)
+        for direction in DIRECTIONS
+        for ground in ("rigid", "lawn")
+        for law in LAWS
+    ]
+
+
+def write_table(base_path: Path, out_path: Path, workers: int = 2) -> str:
+    from walker_sim.robot.walker import load_walker
+
+    base_text = base_path.read_text()
+    cases = default_cases()
+    robot = load_walker()
+    foot = 2.0 * robot.left_foot.sole_half_size_m
+    walker = walker_thresholds(base_text, cases, workers=workers)
+    lipm = lipm_thresholds(
+        base_text, cases, robot.total_mass_kg, 0.668, float(foot[0]), float(foot[1])
+    )
+    table = markdown_table(cases, walker, lipm)
+    out_path.write_text(table)
+    return table

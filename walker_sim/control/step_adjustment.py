@@ -1,0 +1,383 @@
+"""Online step adjustment: move the next footstep where the measured capture point needs it.
+
+Not in the paper (its future work; PAPER_NOTES "Beyond the paper"), off by default. The method is
+the capture point's own: a robot whose CP ξ runs away from its planned path must step onto (or
+towards) the CP to stop (Pratt et al. 2006, "Capture Point: a step toward humanoid push
+recovery"); Englsberger et al. 2011 ("Bipedal walking control based on Capture Point dynamics",
+Sec. VI) discuss moving the next footstep with the CP instead of the ZMP when the ZMP alone cannot
+keep the CP on its plan. With a constant ZMP p the CP diverges as eq. (7),
+
+    ξ(t + t_left) = p + e^{ω t_left} (ξ − p),
+
+so the end-of-step CP can be predicted from the measured ξ in single support, t_left before the
+planned touchdown. Which p: the ZMP that would bring ξ exactly to the planned end-of-step CP
+ξ_end,ref by touchdown is p* = p_ref + E/(E − 1) (ξ − ξ_ref), E = e^{ω t_left} (the CPS law); the
+support can only offer its closest point p_s = proj(p*) (the controller's polygon, with its ZMP
+margin). With p_s in the prediction,
+
+    Δ = p_s + E (ξ − p_s) − ξ_end,ref = (1 − E)(p_s − p_ref) + E (ξ − ξ_ref),
+
+is exactly zero while the current support can absorb the CP error within this step, and is the part
+it cannot absorb otherwise. (With the reference ZMP itself, p_s = p_ref, Δ = E (ξ − ξ_ref): on the
+Walker that prediction reaches 0.9 m in nominal walking on the lawn, because E ≈ 25 at the start of
+a 0.84 s swing; it cannot be told apart from a push by a dead band.)
+
+Δ moves the landing foothold of the current step and translates every later foothold by the same
+amount, so the walk still ends at rest (beside the last foot, now moved). Translating the plan moves
+the planned CP of the current step by Δ / E: the re-planned reference passes through the CP that the
+support can reach, and the CP law keeps working on it. The landing point is clamped to the reach of
+the stance leg (``max_step_length_m`` along the stance foot, between ``min_step_width_m`` and
+``max_step_width_m`` to the swing foot's own side: the legs never cross), and frozen when less than
+``min_swing_time_left_s`` of swing is left or while the swing foot is loaded (lift-off, or an early
+touchdown). A ``dead_band_m`` on the landing offset keeps nominal
+walking unchanged; once a step is being adjusted, its target follows Δ whenever it moves by more
+than ``min_target_change_m``, at most every ``min_replan_interval_s``.
+
+The swing foot is re-planned from the state of its current reference trajectory (position,
+velocity and acceleration: no jump in the foot task) to the new foothold, reaching it at rest
+``swing_settle_s`` before the planned touchdown (then it comes straight down: a foot still moving
+sideways near the ground catches it, the more so as the pushed robot leans); its height profile is
+kept, so it lands at the planned time.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+from numpy.typing import NDArray
+
+from walker_sim.control.swing import SwingTrajectory, quintic_coefficients
+from walker_sim.core.footsteps import Foothold, FootstepPlan, plan_from_footholds
+from walker_sim.core.zmp import SupportPolygon
+from walker_sim.errors import InputError
+
+XY = tuple[float, float]
+
+
+@dataclass(frozen=True)
+class StepAdjustmentParams:
+    """Limits of the step adjustment (lengths in metres, times in seconds).
+
+    Reach is measured from the planned stance foothold in its own frame (x along the foot):
+    |x| <= ``max_step_length_m``; the lateral distance to the swing foot's side lies in
+    [``min_step_width_m``, ``max_step_width_m``].
+    """
+
+    max_step_length_m: float = 0.45
+    max_step_width_m: float = 0.40
+    min_step_width_m: float = 0.18
+    min_swing_time_left_s: float = 0.10
+    dead_band_m: float = 0.04
+    min_target_change_m: float = 0.005
+    min_replan_interval_s: float = 0.01
+    contact_force_n: float = 30.0  # a swing foot carrying more is on the ground: hold its target
+    swing_settle_s: float = 0.10  # a re-planned swing reaches its landing point this long early
+
+    def __post_init__(self) -> None:
+        for name in (
+            "max_step_length_m",
+            "max_step_width_m",
+            "min_step_width_m",
+            "min_swing_time_left_s",
+            "dead_band_m",
+            "min_target_change_m",
+            "min_replan_interval_s",
+            "contact_force_n",
+            "swing_settle_s",
+        ):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value >= 0.0):
+                raise InputError(
+                    f"StepAdjustmentParams.{name} = {value!r} is invalid: expected a finite "
+                    "number >= 0"
+                )
+        if self.min_step_width_m > self.max_step_width_m:
+            raise InputError(
+                f"StepAdjustmentParams: min_step_width_m ({self.min_step_width_m}) must not exceed "
+                f"max_step_width_m ({self.max_step_width_m})"
+            )
+
+
+def predicted_cp_offset_xy_m(
+    cp_xy_m: NDArray[np.float64],
+    cp_ref_xy_m: NDArray[np.float64],
+    zmp_ref_xy_m: NDArray[np.float64],
+    support: SupportPolygon,
+    omega_per_s: float,
+    time_left_s: float,
+) -> NDArray[np.float64]:
+    """Δ of the module docstring: predicted minus planned CP at the end of the step [m].
+
+    ``cp_ref_xy_m`` and ``zmp_ref_xy_m`` are the planned CP and the (constant, single-support)
+    reference ZMP now; ``support`` is where the ZMP can be.
+    """
+    growth = math.exp(omega_per_s * time_left_s)
+    error = np.asarray(cp_xy_m, dtype=float) - np.asarray(cp_ref_xy_m, dtype=float)
+    p_ref = np.asarray(zmp_ref_xy_m, dtype=float)
+    if growth - 1.0 <= 1e-12:  # at touchdown: nothing left to absorb with the ZMP
+        return error
+    capture = p_ref + growth / (growth - 1.0) * error
+    p_support = np.array(support.project_point(float(capture[0]), float(capture[1])))
+    return (1.0 - growth) * (p_support - p_ref) + growth * error
+
+
+def clamp_to_reach(
+    target_xy_m: NDArray[np.float64],
+    stance: Foothold,
+    swing_side: str,
+    params: StepAdjustmentParams,
+) -> NDArray[np.float64]:
+    """The closest landing point to ``target_xy_m`` within the stance leg's reach, no crossing."""
+    c, s = math.cos(stance.yaw_rad), math.sin(stance.yaw_rad)
+    dx = float(target_xy_m[0]) - stance.position_xy_m[0]
+    dy = float(target_xy_m[1]) - stance.position_xy_m[1]
+    local_x, local_y = c * dx + s * dy, -s * dx + c * dy
+    local_x = min(max(local_x, -params.max_step_length_m), params.max_step_length_m)
+    sign = 1.0 if swing_side == "left" else -1.0
+    width = min(max(sign * local_y, params.min_step_width_m), params.max_step_width_m)
+    local_y = sign * width
+    return np.array(
+        [
+            stance.position_xy_m[0] + c * local_x - s * local_y,
+            stance.position_xy_m[1] + s * local_x + c * local_y,
+        ]
+    )
+
+
+def translated_footholds(
+    footholds: Sequence[Foothold], first_index: int, offset_xy_m: NDArray[np.float64]
+) -> tuple[Foothold, ...]:
+    """``footholds`` with those from ``first_index`` on moved by ``offset_xy_m``."""
+    dx, dy = float(offset_xy_m[0]), float(offset_xy_m[1])
+    return tuple(
+        f
+        if i < first_index
+        else Foothold(f.side, (f.position_xy_m[0] + dx, f.position_xy_m[1] + dy), f.yaw_rad)
+        for i, f in enumerate(footholds)
+    )
+
+
+@dataclass(frozen=True)
+class AdjustedSwing(SwingTrajectory):
+    """A re-planned swing whose horizontal motion (x, y, yaw) ends ``arrival_s`` after its start,
+    before touchdown: the foot then comes straight down, as the height profile runs on."""
+
+    arrival_s: float = 0.0
+
+    def horizontal(self, t_s: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        tau = min(max(t_s - self.start_time_s, 0.0), self.arrival_s)
+        powers = np.array([1.0, tau, tau**2, tau**3, tau**4, tau**5])
+        dpowers = np.array([0.0, 1.0, 2 * tau, 3 * tau**2, 4 * tau**3, 5 * tau**4])
+        return powers @ self.coefficients, dpowers @ self.coefficients
+
+
+def swing_acceleration(swing: SwingTrajectory, time_s: float) -> NDArray[np.float64]:
+    """(x, y, yaw) acceleration of a swing at ``time_s`` (clamped to its horizontal motion)."""
+    end = swing.arrival_s if isinstance(swing, AdjustedSwing) else swing.duration_s
+    tau = min(max(time_s - swing.start_time_s, 0.0), end)
+    ddpowers = np.array([0.0, 0.0, 2.0, 6.0 * tau, 12.0 * tau**2, 20.0 * tau**3])
+    return ddpowers @ swing.coefficients
+
+
+def replanned_swing(
+    swing: SwingTrajectory, time_s: float, end_xy_yaw: NDArray[np.float64], settle_s: float
+) -> AdjustedSwing:
+    """The swing from the state of ``swing`` at ``time_s`` (position, velocity, acceleration) to
+    ``end_xy_yaw``, at rest there ``settle_s`` before the same touchdown time (at most half the
+    time left), with the same height profile."""
+    position, velocity = swing.horizontal(time_s)
+    time_left = swing.end_time_s - time_s
+    arrival = max(time_left - settle_s, 0.5 * time_left)
+    coefficients = quintic_coefficients(
+        position,
+        velocity,
+        swing_acceleration(swing, time_s),
+        np.asarray(end_xy_yaw, dtype=float),
+        arrival,
+    )
+    return AdjustedSwing(
+        start_time_s=time_s,
+        duration_s=time_left,
+        coefficients=coefficients,
+        height_m=swing.height_m,
+        ground_z_m=swing.ground_z_m,
+        bump_start_s=swing.bump_start_s,
+        arrival_s=arrival,
+    )
+
+
+@dataclass(frozen=True)
+class Adjustment:
+    """A re-planned walk: the new plan, the current step's new swing and what moved.
+
+    ``kind``: "predicted" (the landing moved with the predicted CP) or "landed" (the plan moved to
+    where the foot actually landed). ``swing`` is None when the current step's swing has not
+    started (it is then planned from the new plan).
+    """
+
+    kind: Literal["predicted", "landed"]
+    time_s: float
+    step_index: int
+    plan: FootstepPlan
+    swing: SwingTrajectory | None
+    landing_xy_m: XY
+    offset_from_original_xy_m: XY  # landing point minus where it was planned before this step
+    time_left_s: float
+
+
+class StepAdjuster:
+    """Decides, each control tick of a step, whether to move where the walk goes next."""
+
+    def __init__(self, params: StepAdjustmentParams, omega_per_s: float) -> None:
+        self.params = params
+        self.omega = omega_per_s
+        self._step = -1
+        self._active = False
+        self._original_landing = np.zeros(2)
+        self._last_replan_s = -math.inf
+        self._moved: set[int] = set()  # footholds moved by a prediction
+        self._landed: set[int] = set()  # footholds whose touchdown has been checked
+        self.adjustments: list[Adjustment] = []  # every re-plan, in order (for logs and tests)
+
+    def update(
+        self,
+        time_s: float,
+        plan: FootstepPlan,
+        step_index: int,
+        cp_xy_m: NDArray[np.float64],
+        cp_ref_xy_m: NDArray[np.float64],
+        zmp_ref_xy_m: NDArray[np.float64],
+        support: SupportPolygon,
+        swing: SwingTrajectory,
+        swing_foot_xy_m: NDArray[np.float64],
+        swing_foot_force_z_n: float,
+    ) -> Adjustment | None:
+        """The re-planned walk if step ``step_index`` (in single support at ``time_s``) must land
+        elsewhere, else None.
+
+        A swing foot loaded by the ground in the second half of its swing has landed early: the
+        plan then moves to where it is (:meth:`touchdown`) and the step is no longer adjusted.
+        """
+        params = self.params
+        landing_index = step_index + 1
+        current = np.asarray(plan.footholds[landing_index].position_xy_m, dtype=float)
+        if step_index != self._step:
+            self._step = step_index
+            self._active = False
+            self._original_landing = current.copy()
+        time_left = swing.end_time_s - time_s
+        loaded = swing_foot_force_z_n > params.contact_force_n
+        if loaded and time_left < 0.5 * swing.duration_s:
+            return self.touchdown(time_s, plan, landing_index, swing_foot_xy_m, swing)
+        if loaded or landing_index in self._landed or time_left < params.min_swing_time_left_s:
+            return None
+        if time_s - self._last_replan_s < params.min_replan_interval_s - 1e-12:
+            return None
+        delta = predicted_cp_offset_xy_m(
+            cp_xy_m, cp_ref_xy_m, zmp_ref_xy_m, support, self.omega, time_left
+        )
+        desired = current + delta
+        if not self._active:
+            offset = desired - self._original_landing
+            if math.hypot(float(offset[0]), float(offset[1])) <= params.dead_band_m:
+                return None
+            self._active = True
+        stance = plan.footholds[step_index]
+        landing_side = plan.footholds[landing_index].side
+        target = clamp_to_reach(desired, stance, landing_side, params)
+        move = target - current
+        if math.hypot(float(move[0]), float(move[1])) <= params.min_target_change_m:
+            return None
+        footholds = translated_footholds(plan.footholds, landing_index, move)
+        landing = footholds[landing_index]
+        self._last_replan_s = time_s
+        self._moved.add(landing_index)
+        return self._record(
+            "predicted",
+            time_s,
+            step_index,
+            plan_from_footholds(plan.gait, footholds, plan.omega_per_s),
+            replanned_swing(
+                swing,
+                time_s,
+                np.array([*landing.position_xy_m, landing.yaw_rad]),
+                self.params.swing_settle_s,
+            ),
+            target,
+            time_left,
+        )
+
+    def touchdown(
+        self,
+        time_s: float,
+        plan: FootstepPlan,
+        foothold_index: int,
+        sole_xy_m: NDArray[np.float64],
+        swing: SwingTrajectory | None = None,
+    ) -> Adjustment | None:
+        """Once per foothold, when its foot is down (early in the swing, or at the start of the
+        next step): if the foot was sent elsewhere by a prediction, or it stands more than the
+        dead band from its foothold, that foothold and all later ones move to where it is, so that
+        the stance foot is held where it stands. ``swing``: the swing still under way, re-planned to
+        end at the foot."""
+        if foothold_index in self._landed or foothold_index >= len(plan.footholds):
+            return None
+        self._landed.add(foothold_index)
+        hold = plan.footholds[foothold_index]
+        error = np.asarray(sole_xy_m, dtype=float)[0:2] - np.asarray(hold.position_xy_m)
+        size = math.hypot(float(error[0]), float(error[1]))
+        if size <= 1e-9 or (foothold_index not in self._moved and size <= self.params.dead_band_m):
+            return None
+        footholds = translated_footholds(plan.footholds, foothold_index, error)
+        landing = footholds[foothold_index]
+        new_swing = None
+        time_left = 0.0
+        if swing is not None and swing.end_time_s > time_s:
+            time_left = swing.end_time_s - time_s
+            new_swing = replanned_swing(
+                swing,
+                time_s,
+                np.array([*landing.position_xy_m, landing.yaw_rad]),
+                self.params.swing_settle_s,
+            )
+        return self._record(
+            "landed",
+            time_s,
+            foothold_index - 1,
+            plan_from_footholds(plan.gait, footholds, plan.omega_per_s),
+            new_swing,
+            np.asarray(landing.position_xy_m),
+            time_left,
+        )
+
+    def _record(
+        self,
+        kind: Literal["predicted", "landed"],
+        time_s: float,
+        step_index: int,
+        plan: FootstepPlan,
+        swing: SwingTrajectory | None,
+        landing_xy_m: NDArray[np.float64],
+        time_left_s: float,
+    ) -> Adjustment:
+        moved = (
+            landing_xy_m - self._original_landing
+            if step_index == self._step
+            else 0.0 * landing_xy_m
+        )
+        adjustment = Adjustment(
+            kind=kind,
+            time_s=time_s,
+            step_index=step_index,
+            plan=plan,
+            swing=swing,
+            landing_xy_m=(float(landing_xy_m[0]), float(landing_xy_m[1])),
+            offset_from_original_xy_m=(float(moved[0]), float(moved[1])),
+            time_left_s=time_left_s,
+        )
+        self.adjustments.append(adjustment)
+        return adjustment

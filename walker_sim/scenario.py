@@ -103,12 +103,15 @@ class StepAdjustmentConfig(StrictModel):
     enabled: bool = False
     max_step_length_m: Annotated[float, Field(gt=0.0, le=1.0, allow_inf_nan=False)] = 0.45
     """Largest distance of the landing foot ahead of or behind the stance foot (its frame)."""
-    max_step_width_m: Annotated[float, Field(gt=0.0, le=1.0, allow_inf_nan=False)] = 0.40
+    max_step_width_m: Annotated[float, Field(gt=0.0, le=1.0, allow_inf_nan=False)] = 0.45
     """Largest lateral distance between the stance foot and the landing foot."""
     min_step_width_m: Annotated[float, Field(gt=0.0, le=1.0, allow_inf_nan=False)] = 0.18
     """Smallest lateral distance, to the swing foot's own side (the legs never cross)."""
     min_swing_time_left_s: Annotated[float, Field(ge=0.0, le=5.0, allow_inf_nan=False)] = 0.10
     """The landing point is frozen when less swing time than this is left."""
+    max_swing_time_left_s: Annotated[float, Field(gt=0.0, le=5.0, allow_inf_nan=False)] = 0.45
+    """No adjustment earlier in the swing than this before touchdown: the prediction multiplies
+    the CP error by e^(omega t_left), which turns estimator noise into decimetres early on."""
     dead_band_m: Annotated[float, Field(ge=0.0, le=0.5, allow_inf_nan=False)] = 0.04
     """A predicted landing offset up to this size leaves the step where it was planned."""
 

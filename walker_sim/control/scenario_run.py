@@ -108,6 +108,7 @@ def step_adjustment_params(config: StepAdjustmentConfig) -> StepAdjustmentParams
         max_step_width_m=config.max_step_width_m,
         min_step_width_m=config.min_step_width_m,
         min_swing_time_left_s=config.min_swing_time_left_s,
+        max_swing_time_left_s=config.max_swing_time_left_s,
         dead_band_m=config.dead_band_m,
     )
 

@@ -34,10 +34,12 @@ walking unchanged; once a step is being adjusted, its target follows Δ whenever
 than ``min_target_change_m``, at most every ``min_replan_interval_s``.
 
 The swing foot is re-planned from the state of its current reference trajectory (position,
-velocity and acceleration: no jump in the foot task) to the new foothold, reaching it at rest
-``swing_settle_s`` before the planned touchdown (then it comes straight down: a foot still moving
-sideways near the ground catches it, the more so as the pushed robot leans); its height profile is
-kept, so it lands at the planned time.
+velocity and acceleration, horizontally and in height: no jump in the foot task) to the new
+foothold, reaching it at rest ``swing_settle_s`` before the planned touchdown with the sole held at
+least at 60 % of the swing height until then; then it comes straight down and lands at the planned
+time. (Keeping the nominal height profile, whose last fifth of the swing is within a centimetre of
+the ground, made forward-adjusted feet strike the ground short of their target, 0.1 to 0.2 m
+before it, and 0.1 to 0.17 s early: a foot moving fast near the ground catches it.)
 """
 
 from __future__ import annotations
@@ -68,9 +70,10 @@ class StepAdjustmentParams:
     """
 
     max_step_length_m: float = 0.45
-    max_step_width_m: float = 0.40
+    max_step_width_m: float = 0.45
     min_step_width_m: float = 0.18
     min_swing_time_left_s: float = 0.10
+    max_swing_time_left_s: float = 0.45
     dead_band_m: float = 0.04
     min_target_change_m: float = 0.005
     min_replan_interval_s: float = 0.01
@@ -83,6 +86,7 @@ class StepAdjustmentParams:
             "max_step_width_m",
             "min_step_width_m",
             "min_swing_time_left_s",
+            "max_swing_time_left_s",
             "dead_band_m",
             "min_target_change_m",
             "min_replan_interval_s",
@@ -164,15 +168,65 @@ def translated_footholds(
 @dataclass(frozen=True)
 class AdjustedSwing(SwingTrajectory):
     """A re-planned swing whose horizontal motion (x, y, yaw) ends ``arrival_s`` after its start,
-    before touchdown: the foot then comes straight down, as the height profile runs on."""
+    before touchdown; the sole stays at least at the clearance height until then and comes
+    straight down in the time left (a foot still moving sideways or forward near the ground
+    catches it, the more so as the pushed robot leans).
+
+    ``vertical_coefficients`` (6, 2): quintics in the time since ``start_time_s`` of the height
+    above ground before arrival (column 0) and in the time since arrival after it (column 1).
+    """
 
     arrival_s: float = 0.0
+    vertical_coefficients: NDArray[np.float64] | None = None
 
     def horizontal(self, t_s: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         tau = min(max(t_s - self.start_time_s, 0.0), self.arrival_s)
         powers = np.array([1.0, tau, tau**2, tau**3, tau**4, tau**5])
         dpowers = np.array([0.0, 1.0, 2 * tau, 3 * tau**2, 4 * tau**3, 5 * tau**4])
         return powers @ self.coefficients, dpowers @ self.coefficients
+
+    def height(self, t_s: float) -> tuple[float, float]:
+        c = self.vertical_coefficients
+        if c is None:
+            return super().height(t_s)
+        tau = min(max(t_s - self.start_time_s, 0.0), self.duration_s)
+        column = 0
+        if tau > self.arrival_s:
+            tau, column = min(tau - self.arrival_s, self.duration_s - self.arrival_s), 1
+        powers = np.array([1.0, tau, tau**2, tau**3, tau**4, tau**5])
+        dpowers = np.array([0.0, 1.0, 2 * tau, 3 * tau**2, 4 * tau**3, 5 * tau**4])
+        return self.ground_z_m + float(powers @ c[:, column]), float(dpowers @ c[:, column])
+
+    def height_acceleration(self, t_s: float) -> float:
+        c = self.vertical_coefficients
+        if c is None:
+            return _bump_acceleration(self, t_s)
+        tau = min(max(t_s - self.start_time_s, 0.0), self.duration_s)
+        column = 0
+        if tau > self.arrival_s:
+            tau, column = min(tau - self.arrival_s, self.duration_s - self.arrival_s), 1
+        ddpowers = np.array([0.0, 0.0, 2.0, 6.0 * tau, 12.0 * tau**2, 20.0 * tau**3])
+        return float(ddpowers @ c[:, column])
+
+
+def _bump_acceleration(swing: SwingTrajectory, t_s: float) -> float:
+    """Second derivative of SwingTrajectory.height: h 64 d²/dt² [s³ (1 − s)³]."""
+    span = swing.end_time_s - swing.bump_start_s
+    if span <= 0.0 or not (swing.bump_start_s < t_s < swing.end_time_s):
+        return 0.0
+    s = (t_s - swing.bump_start_s) / span
+    f2 = 6 * s * (1 - s) ** 3 - 18 * s**2 * (1 - s) ** 2 + 6 * s**3 * (1 - s)
+    return swing.height_m * 64.0 * f2 / span**2
+
+
+def _height_state(swing: SwingTrajectory, t_s: float) -> tuple[float, float, float]:
+    """(height above ground [m], its rate, its acceleration) of any swing at ``t_s``."""
+    z, dz = swing.height(t_s)
+    if isinstance(swing, AdjustedSwing):
+        ddz = swing.height_acceleration(t_s)
+    else:
+        ddz = _bump_acceleration(swing, t_s)
+    return z - swing.ground_z_m, dz, ddz
 
 
 def swing_acceleration(swing: SwingTrajectory, time_s: float) -> NDArray[np.float64]:
@@ -184,11 +238,16 @@ def swing_acceleration(swing: SwingTrajectory, time_s: float) -> NDArray[np.floa
 
 
 def replanned_swing(
-    swing: SwingTrajectory, time_s: float, end_xy_yaw: NDArray[np.float64], settle_s: float
+    swing: SwingTrajectory,
+    time_s: float,
+    end_xy_yaw: NDArray[np.float64],
+    settle_s: float,
+    clearance_m: float | None = None,
 ) -> AdjustedSwing:
     """The swing from the state of ``swing`` at ``time_s`` (position, velocity, acceleration) to
     ``end_xy_yaw``, at rest there ``settle_s`` before the same touchdown time (at most half the
-    time left), with the same height profile."""
+    time left); the sole rises to (or keeps) ``clearance_m`` (default: 60 % of the swing
+    height) until then, and comes down to land at rest at the planned touchdown time."""
     position, velocity = swing.horizontal(time_s)
     time_left = swing.end_time_s - time_s
     arrival = max(time_left - settle_s, 0.5 * time_left)
@@ -199,6 +258,19 @@ def replanned_swing(
         np.asarray(end_xy_yaw, dtype=float),
         arrival,
     )
+    clearance = 0.6 * swing.height_m if clearance_m is None else clearance_m
+    z0, dz0, ddz0 = _height_state(swing, time_s)
+    z_hold = max(z0, clearance)
+    up = quintic_coefficients(
+        np.array([z0]), np.array([dz0]), np.array([ddz0]), np.array([z_hold]), arrival
+    )
+    down = quintic_coefficients(
+        np.array([z_hold]),
+        np.zeros(1),
+        np.zeros(1),
+        np.zeros(1),
+        max(time_left - arrival, 1e-6),
+    )
     return AdjustedSwing(
         start_time_s=time_s,
         duration_s=time_left,
@@ -207,6 +279,7 @@ def replanned_swing(
         ground_z_m=swing.ground_z_m,
         bump_start_s=swing.bump_start_s,
         arrival_s=arrival,
+        vertical_coefficients=np.hstack([up, down]),
     )
 
 
@@ -255,6 +328,7 @@ class StepAdjuster:
         swing: SwingTrajectory,
         swing_foot_xy_m: NDArray[np.float64],
         swing_foot_force_z_n: float,
+        stance_foot_force_z_n: float = math.inf,
     ) -> Adjustment | None:
         """The re-planned walk if step ``step_index`` (in single support at ``time_s``) must land
         elsewhere, else None.
@@ -274,6 +348,14 @@ class StepAdjuster:
         if loaded and time_left < 0.5 * swing.duration_s:
             return self.touchdown(time_s, plan, landing_index, swing_foot_xy_m, swing)
         if loaded or landing_index in self._landed or time_left < params.min_swing_time_left_s:
+            return None
+        if time_left > params.max_swing_time_left_s:
+            # Early in the swing E = e^{ω t_left} (about 20 for a 0.84 s swing) turns estimator
+            # noise into decimetres of predicted offset: wait until the prediction is usable.
+            return None
+        if stance_foot_force_z_n < params.contact_force_n:
+            # The stance foot is tipping or bouncing: the CP estimate anchored on it is not to be
+            # trusted, and E (ξ − ξ_ref) amplifies its error up to e^{ω T_swing} times.
             return None
         if time_s - self._last_replan_s < params.min_replan_interval_s - 1e-12:
             return None

@@ -306,6 +306,7 @@ class WalkingController:
                 self.reference.swing_of(segment.index),
                 est.sole_position_m[sample.swing_foot],
                 float(est.foot_force_z_n[sample.swing_foot]),
+                float(est.foot_force_z_n[1 - sample.swing_foot]),
             )
         if adjustment is None:
             return False

@@ -213,6 +213,10 @@ class PushConfig(StrictModel):
     start: PushStart
     body: str = "pelvis"
     point_in_body_m: Vector3 = (0.0, 0.0, 0.0)
+    random_direction: bool = False
+    """Turn force_n's horizontal part to a direction drawn uniformly from the scenario's seed (and
+    the push's index); its magnitude and the vertical part are kept. The push event logs the force
+    actually applied."""
 
 
 class FallConfig(StrictModel):

@@ -2,9 +2,14 @@
 
 from __future__ import annotations
 
+import math
+
+import numpy as np
+from numpy.typing import NDArray
+
 from walker_sim.core.capture_point import LawSpec
 from walker_sim.core.footsteps import FootstepPlan, GaitParams
-from walker_sim.scenario import GaitConfig, LawConfig, PushStart
+from walker_sim.scenario import GaitConfig, LawConfig, PushConfig, PushStart
 
 
 def law_spec(config: LawConfig) -> LawSpec:
@@ -45,3 +50,14 @@ def push_start_time_s(start: PushStart, plan: FootstepPlan) -> float:
     segment = plan.step_segment(start.step)
     single_support_s = segment.duration_s - segment.double_support_s
     return segment.start_time_s + segment.double_support_s + start.phase * single_support_s
+
+
+def push_force_world_n(push: PushConfig, seed: int, index: int) -> NDArray[np.float64]:
+    """The push's force [N] in the world frame; with `random_direction`, its horizontal part turned
+    to an angle drawn from (seed, index), the same on every run and machine (numpy's PCG64)."""
+    force = np.array(push.force_n, dtype=float)
+    if push.random_direction:
+        angle = float(np.random.default_rng([seed, index]).uniform(0.0, 2.0 * math.pi))
+        size = math.hypot(force[0], force[1])
+        force[0], force[1] = size * math.cos(angle), size * math.sin(angle)
+    return force

@@ -22,7 +22,12 @@ from walker_sim.robot import names
 from walker_sim.robot.walker import WalkerModel, load_walker
 from walker_sim.runner import RunOutcome
 from walker_sim.scenario import LoadedScenario, Scenario, StepAdjustmentConfig
-from walker_sim.scenario_convert import gait_params, law_spec, push_start_time_s
+from walker_sim.scenario_convert import (
+    gait_params,
+    law_spec,
+    push_force_world_n,
+    push_start_time_s,
+)
 from walker_sim.sim.falls import Fall, FallCriteria, FallDetector
 from walker_sim.sim.ground import ground_preset
 from walker_sim.sim.pushes import PushApplier, ScheduledPush, resolve_body
@@ -194,7 +199,7 @@ class WalkerRun:
                     body_id=body_id,
                     start_time_s=push_start_time_s(push.start, self.plan),
                     duration_s=push.duration_s,
-                    force_world_n=np.array(push.force_n, dtype=float),
+                    force_world_n=push_force_world_n(push, scenario.seed, i),
                     point_in_body_m=np.array(push.point_in_body_m, dtype=float),
                 )
             )

@@ -291,6 +291,8 @@ class WalkingController:
             return False
         if sample.swing_foot < 0:  # double support: the foot that just landed is the stance foot
             stance = 0 if sample.foot_foothold[0] == segment.index else 1
+            if float(est.foot_force_z_n[stance]) <= adjuster.params.contact_force_n:
+                return False  # a late foot: hold the plan until it is down where it lands
             adjustment = adjuster.touchdown(
                 time_s, self.plan, segment.index, est.sole_position_m[stance]
             )
@@ -310,6 +312,8 @@ class WalkingController:
             )
         if adjustment is None:
             return False
+        # The CoM reference jumps with the re-planned CP (a CoM reference kept continuous and
+        # decaying onto the new plan was tried: the 0.35 BW lateral push then felled eCPT).
         self.apply_plan(adjustment)
         return True
 

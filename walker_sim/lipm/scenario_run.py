@@ -16,7 +16,12 @@ from walker_sim.logs.foxglove_scene import Markers, SceneLogger
 from walker_sim.logs.recorder import Recorder, object_schema, seconds_to_ns
 from walker_sim.runner import RunOutcome
 from walker_sim.scenario import LoadedScenario, Scenario
-from walker_sim.scenario_convert import gait_params, law_spec, push_start_time_s
+from walker_sim.scenario_convert import (
+    gait_params,
+    law_spec,
+    push_force_world_n,
+    push_start_time_s,
+)
 
 
 def lipm_params(scenario: Scenario) -> LipmParams:
@@ -34,11 +39,11 @@ def lipm_params(scenario: Scenario) -> LipmParams:
 def lipm_pushes(scenario: Scenario, plan: FootstepPlan) -> list[LipmPush]:
     return [
         LipmPush(
-            force_xy_n=np.array(push.force_n[0:2], dtype=float),
+            force_xy_n=push_force_world_n(push, scenario.seed, i)[0:2],
             duration_s=push.duration_s,
             start_time_s=push_start_time_s(push.start, plan),
         )
-        for push in scenario.pushes
+        for i, push in enumerate(scenario.pushes)
     ]
 
 

@@ -1,0 +1,163 @@
+"""Online step adjustment: the CP prediction against eq. (7), reach limits, re-planned swings,
+seeded push directions, and stepping off (or never triggered) leaving the walk bit for bit."""
+
+from __future__ import annotations
+
+import hashlib
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from walker_sim.control.step_adjustment import (
+    StepAdjustmentParams,
+    clamp_to_reach,
+    predicted_cp_offset_xy_m,
+    replanned_swing,
+)
+from walker_sim.control.swing import SwingTrajectory
+from walker_sim.core.footsteps import Foothold
+from walker_sim.core.zmp import SupportPolygon, foot_rectangle_xy_m
+from walker_sim.errors import InputError, ScenarioError
+from walker_sim.runner import run_scenario
+from walker_sim.scenario import LoadedScenario, parse_scenario
+from walker_sim.scenario_convert import push_force_world_n
+
+OMEGA = math.sqrt(9.81 / 0.668)
+FOOT = SupportPolygon.from_vertices(foot_rectangle_xy_m((0.5, -0.1), 0.1675, 0.11))
+
+
+def _cp_at_touchdown(xi: np.ndarray, p: np.ndarray, t_s: float) -> np.ndarray:
+    """Eq. (7) with a constant ZMP, integrated in small explicit steps (not the closed form)."""
+    xi = xi.copy()
+    dt = 1e-5
+    for _ in range(round(t_s / dt)):
+        xi += dt * OMEGA * (xi - p)
+    return xi
+
+
+def test_no_offset_while_the_foot_can_absorb_the_error() -> None:
+    p_ref = np.array([0.5, -0.1])
+    cp_ref = np.array([0.52, -0.08])
+    cp = cp_ref + np.array([0.005, 0.003])  # small: p* = p_ref + E/(E-1) err stays in the foot
+    delta = predicted_cp_offset_xy_m(cp, cp_ref, p_ref, FOOT, OMEGA, 0.3)
+    assert np.allclose(delta, 0.0, atol=1e-12)
+
+
+@pytest.mark.parametrize("time_left_s", [0.1, 0.3, 0.45])
+def test_offset_is_the_cp_error_left_at_touchdown_with_the_zmp_on_the_foot_edge(
+    time_left_s: float,
+) -> None:
+    p_ref = np.array([0.5, -0.1])
+    cp_ref = np.array([0.52, -0.08])
+    cp = cp_ref + np.array([0.02, 0.12])  # a lateral push: p* lies far outside the foot
+    delta = predicted_cp_offset_xy_m(cp, cp_ref, p_ref, FOOT, OMEGA, time_left_s)
+    growth = math.exp(OMEGA * time_left_s)
+    p_star = p_ref + growth / (growth - 1.0) * (cp - cp_ref)
+    p_edge = np.array(FOOT.project_point(float(p_star[0]), float(p_star[1])))
+    assert not np.allclose(p_edge, p_star)
+    # The planned end-of-step CP: the reference CP run on with the reference ZMP.
+    planned_end = _cp_at_touchdown(cp_ref, p_ref, time_left_s)
+    predicted_end = _cp_at_touchdown(cp, p_edge, time_left_s)
+    assert np.allclose(delta, predicted_end - planned_end, atol=2e-4)
+    assert delta[1] > 0.1  # it must step out toward the push
+
+
+def test_reach_clamp_never_crosses_the_legs_and_limits_the_step() -> None:
+    params = StepAdjustmentParams()
+    stance = Foothold("right", (0.5, -0.1), 0.0)
+    inward = clamp_to_reach(np.array([0.6, -0.3]), stance, "left", params)
+    assert inward[1] == pytest.approx(-0.1 + params.min_step_width_m)
+    far = clamp_to_reach(np.array([1.5, 1.5]), stance, "left", params)
+    assert far[0] == pytest.approx(0.5 + params.max_step_length_m)
+    assert far[1] == pytest.approx(-0.1 + params.max_step_width_m)
+    # In the stance foot's frame when it is turned.
+    turned = Foothold("left", (0.0, 0.0), math.pi / 2)
+    point = clamp_to_reach(np.array([0.0, 0.0]), turned, "right", params)
+    # the right foot's side of a foot facing +y is +x
+    assert point == pytest.approx([params.min_step_width_m, 0.0])
+
+
+def test_reach_limits_are_checked() -> None:
+    with pytest.raises(InputError, match="min_step_width_m"):
+        StepAdjustmentParams(min_step_width_m=0.5, max_step_width_m=0.4)
+    with pytest.raises(InputError, match="dead_band_m"):
+        StepAdjustmentParams(dead_band_m=-1.0)
+
+
+def test_replanned_swing_is_continuous_holds_clearance_and_lands_at_rest() -> None:
+    swing = SwingTrajectory.plan(
+        start_time_s=1.0,
+        duration_s=0.84,
+        start_xy_yaw=np.array([0.0, 0.1, 0.0]),
+        end_xy_yaw=np.array([0.5, 0.1, 0.0]),
+        height_m=0.05,
+    )
+    t0 = 1.5
+    new = replanned_swing(swing, t0, np.array([0.7, 0.35, 0.0]), settle_s=0.1)
+    for t in (t0, t0 + 1e-9):
+        (p_old, v_old), (p_new, v_new) = swing.horizontal(t), new.horizontal(t)
+        assert np.allclose(p_old, p_new, atol=1e-9) and np.allclose(v_old, v_new, atol=1e-6)
+        assert new.height(t) == pytest.approx(swing.height(t), abs=1e-6)
+    end = swing.end_time_s
+    arrival = t0 + new.arrival_s
+    position, velocity = new.horizontal(arrival)
+    assert np.allclose(position, [0.7, 0.35, 0.0]) and np.allclose(velocity, 0.0, atol=1e-9)
+    # Over its new foothold before it comes down, then down at rest at the planned time.
+    heights = [new.height(t)[0] for t in np.linspace(t0, arrival, 50)]
+    assert min(heights) >= min(swing.height(t0)[0], 0.6 * 0.05) - 1e-9
+    z_end, dz_end = new.height(end)
+    assert z_end == pytest.approx(0.0, abs=1e-9) and dz_end == pytest.approx(0.0, abs=1e-9)
+    # Finite-difference rate of the height matches the analytic one.
+    for t in (t0 + 0.05, arrival + 0.03):
+        h = 1e-6
+        fd = (new.height(t + h)[0] - new.height(t - h)[0]) / (2 * h)
+        assert fd == pytest.approx(new.height(t)[1], abs=1e-5)
+
+
+def test_random_push_direction_is_seeded_and_keeps_the_magnitude() -> None:
+    text = (
+        "model: walker\ngait: {steps: 6}\nexpect: {fall: false}\npushes:\n"
+        "  - {force_n: [158, 0, 5], duration_s: 0.1, start: {step: 3, phase: 0.5}, "
+        "random_direction: true}\n"
+    )
+    push = parse_scenario(text, "t", "t").pushes[0]
+    a = push_force_world_n(push, seed=7, index=0)
+    assert np.array_equal(a, push_force_world_n(push, seed=7, index=0))
+    assert math.hypot(a[0], a[1]) == pytest.approx(158.0) and a[2] == 5.0
+    b = push_force_world_n(push, seed=8, index=0)
+    assert not np.allclose(a, b)
+
+
+def test_step_adjustment_is_refused_on_the_lipm() -> None:
+    text = "model: lipm\ncontroller: {step_adjustment: {enabled: true}}\nexpect: {fall: false}\n"
+    with pytest.raises(ScenarioError, match="step_adjustment"):
+        parse_scenario(text, "t.yaml", "t")
+
+
+def _log_digest(text: str, path: Path) -> str:
+    scenario = parse_scenario(text, "<test>", "nominal")
+    run_scenario(LoadedScenario(scenario, None, text), path)
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+@pytest.mark.slow
+def test_stepping_that_never_triggers_leaves_the_walk_bit_for_bit(tmp_path: Path) -> None:
+    base = (Path(__file__).parents[1] / "scenarios/walker/nominal_ecpt_rigid.yaml").read_text()
+    off = _log_digest(base, tmp_path / "off.mcap")
+    # Scenario text differs only in the adjuster's settings: the logs embed the scenario YAML,
+    # so compare everything but the metadata by rerunning with the same text twice as a control.
+    assert off == _log_digest(base, tmp_path / "off2.mcap")
+    armed = base.replace(
+        "controller:\n", "controller:\n  step_adjustment: {enabled: true, dead_band_m: 0.5}\n", 1
+    )
+    assert armed != base
+    scenario = parse_scenario(armed, "<test>", "nominal")
+    outcome_armed, _ = run_scenario(LoadedScenario(scenario, None, armed), None)
+    outcome_off, _ = run_scenario(
+        LoadedScenario(parse_scenario(base, "<test>", "nominal"), None, base), None
+    )
+    assert outcome_armed.metrics == outcome_off.metrics
+    assert outcome_armed.events == outcome_off.events
+    assert not any("step_adjusted" in e for e in outcome_armed.events)

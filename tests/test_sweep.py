@@ -163,6 +163,33 @@ def test_ground_axis_needs_a_walker_base(tmp_path: Path) -> None:
     )
 
 
+def test_stepping_controller_needs_a_walker_base(tmp_path: Path) -> None:
+    text = (
+        f"base: {LIPM_BASE}\ngrid:\n  force_n: [10]\n  controller:\n"
+        "    - {name: a, sagittal: {law: ecps}, lateral: {law: ecpt}, "
+        "step_adjustment: {enabled: true}}\n"
+    )
+    assert _error(tmp_path, text) == (
+        "<tmp>/spec.yaml:5:80: grid.controller[0].step_adjustment.enabled: step adjustment "
+        "applies to model: walker only, the base is model: lipm"
+    )
+
+
+def test_controller_choices_switch_stepping_on(tmp_path: Path) -> None:
+    (tmp_path / "base.yaml").write_text(SHORT_WALK)
+    text = WALKER_SPEC + (
+        "  controller:\n"
+        "    - {name: ankle, sagittal: {law: ecpt}, lateral: {law: ecpt}}\n"
+        "    - {name: stepping, sagittal: {law: ecpt}, lateral: {law: ecpt}, "
+        "step_adjustment: {enabled: true, max_step_width_m: 0.4}}\n"
+    )
+    cases = expand_cases(load_sweep_spec(_spec(tmp_path, text)))
+    by_name = {c.controller: c.scenario().controller.step_adjustment for c in cases}
+    assert by_name["ankle"].enabled is False
+    assert by_name["stepping"].enabled is True
+    assert by_name["stepping"].max_step_width_m == 0.4
+
+
 def test_invalid_base_scenario_chains_its_own_errors(tmp_path: Path) -> None:
     (tmp_path / "bad.yaml").write_text("model: walker\nexpect: {fall: false}\ngait: {stepz: 3}\n")
     message = _error(tmp_path, "base: bad.yaml\ngrid:\n  force_n: [10]\n")

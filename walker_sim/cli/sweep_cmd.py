@@ -22,8 +22,11 @@ def register(app: typer.Typer) -> None:
         spec: Annotated[Path, typer.Argument(help="Sweep spec (YAML), e.g. sweeps/*.yaml.")],
         out: Annotated[Path, typer.Option(help="Output folder (results.csv, cases/, PNGs).")],
         workers: Annotated[
-            int, typer.Option(help="Local worker processes (1: run in this process).")
-        ] = 1,
+            int | None,
+            typer.Option(
+                help="Local worker processes (default: one per CPU core; 1: in this process)."
+            ),
+        ] = None,
         dask: Annotated[
             str | None,
             typer.Option(help="Run the cases on the Dask scheduler at this address instead."),
@@ -31,6 +34,8 @@ def register(app: typer.Typer) -> None:
         logs: Annotated[bool, typer.Option(help="Write an MCAP log per case to OUT/logs.")] = False,
     ) -> None:
         """Run every case of a push grid (resumable), write results.csv and heat maps."""
+        import os
+
         from rich.console import Console
         from rich.progress import (
             BarColumn,
@@ -52,11 +57,13 @@ def register(app: typer.Typer) -> None:
         from walker_sim.sweep.spec import load_sweep_spec
 
         console = Console(stderr=True)
+        if dask is not None and workers is not None:
+            typer.echo("error: give either --workers or --dask, not both", err=True)
+            raise typer.Exit(EXIT_INPUT)
+        if workers is None:
+            workers = 1 if dask is not None else max(1, os.cpu_count() or 1)
         if workers < 1:
             typer.echo(f"error: --workers must be >= 1, got {workers}", err=True)
-            raise typer.Exit(EXIT_INPUT)
-        if dask is not None and workers != 1:
-            typer.echo("error: give either --workers or --dask, not both", err=True)
             raise typer.Exit(EXIT_INPUT)
         try:
             loaded = load_sweep_spec(spec)

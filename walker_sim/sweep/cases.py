@@ -106,6 +106,8 @@ def expand_cases(sweep: LoadedSweep) -> list[SweepCase]:
         doc.setdefault("controller", {})
         doc["controller"]["sagittal"] = controller.sagittal.model_dump(exclude_defaults=True)
         doc["controller"]["lateral"] = controller.lateral.model_dump(exclude_defaults=True)
+        if controller.step_adjustment is not None:
+            doc["controller"]["step_adjustment"] = controller.step_adjustment.model_dump()
         if model == "walker":
             doc.setdefault("walker", {}).setdefault("ground", {})["kind"] = ground
         doc["pushes"] = [

@@ -40,6 +40,7 @@ from walker_sim.scenario import (
     LawConfig,
     LoadedScenario,
     NonNegativeFloat,
+    StepAdjustmentConfig,
     StrictModel,
     Vector3,
     _as_model,
@@ -77,6 +78,8 @@ class ControllerChoice(StrictModel):
     """Used in case ids and file names: letters, digits and '-'."""
     sagittal: LawConfig
     lateral: LawConfig
+    step_adjustment: StepAdjustmentConfig | None = None
+    """Online step adjustment for this choice (model: walker); none: the base scenario's."""
 
 
 class SweepGrid(StrictModel):
@@ -282,6 +285,16 @@ def load_sweep_spec(path: Path) -> LoadedSweep:
                 f"ground applies to model: walker only, the base is model: {scenario.model}",
             )
         )
+    if scenario.model != "walker":
+        for i, choice in enumerate(spec.grid.controller):
+            if choice.step_adjustment is not None and choice.step_adjustment.enabled:
+                problems.append(
+                    (
+                        ("grid", "controller", i, "step_adjustment", "enabled"),
+                        f"step adjustment applies to model: walker only, the base is model: "
+                        f"{scenario.model}",
+                    )
+                )
     if problems:
         _raise(source, root, problems)
     base_plain = _to_plain(_yaml().load(base.text), ())

@@ -2,8 +2,14 @@
 
 For a forward (+x) and a lateral (+y) push of `duration_s` at `phase` of step `step`'s single
 support, the largest force [N] that does not end in a fall is found by bisection to
-`resolution_n` for each law (in x, with eCPT in y as in the nominal walks) and ground. The LIPM
-column uses the same robot figures (mass, CoM height, foot, gait) with the law on both axes.
+`resolution_n` for each law (in x, with eCPT in y as in the nominal walks) and ground, with the
+paper's fixed footholds ("ankle only") and with online step adjustment ("ankle and stepping",
+walker_sim.control.step_adjustment). The LIPM column uses the same robot figures (mass, CoM height,
+foot, gait) with the law on both axes and fixed footholds.
+
+Survival is "did not fall" (a walk that ends off its stop point survived). Bisection assumes that a
+law which survives a force survives every smaller one; `check_monotone` reruns a few forces below
+each threshold to test that assumption, and the table notes where it does not hold.
 """
 
 from __future__ import annotations
@@ -36,14 +42,18 @@ class PushCase:
     step: int = 3
     phase: float = 0.5
     duration_s: float = 0.2
+    stepping: bool = False
 
 
 def _scenario_text(base_text: str, case: PushCase, force_n: float) -> str:
     yaml = YAML(typ="safe")
     doc: dict[str, Any] = yaml.load(base_text)
     dx, dy = DIRECTIONS[case.direction]
-    doc["name"] = f"push_{case.direction}_{case.law}_{case.ground}_{force_n:g}n"
-    doc.setdefault("controller", {})["sagittal"] = {"law": case.law}
+    stepping = "_stepping" if case.stepping else ""
+    doc["name"] = f"push_{case.direction}_{case.law}_{case.ground}{stepping}_{force_n:g}n"
+    controller = doc.setdefault("controller", {})
+    controller["sagittal"] = {"law": case.law}
+    controller.setdefault("step_adjustment", {})["enabled"] = case.stepping
     doc.setdefault("walker", {}).setdefault("ground", {})["kind"] = case.ground
     doc["pushes"] = [
         {
@@ -137,16 +147,22 @@ def lipm_thresholds(
 
 
 def markdown_table(
-    cases: Sequence[PushCase], walker: Sequence[float], lipm: Sequence[float]
+    cases: Sequence[PushCase],
+    walker: Sequence[float],
+    walker_stepping: Sequence[float],
+    lipm: Sequence[float],
 ) -> str:
+    """Rows per fixed-footstep case; `walker_stepping` is the same case with stepping on."""
     lines = [
-        "| push | law (x; eCPT in y) | ground | Walker max force [N] | LIPM max force [N] |",
-        "|---|---|---|---|---|",
+        "| push | law (x; eCPT in y) | ground | Walker, ankle only [N] "
+        "| Walker, ankle and stepping [N] | stepping gain [N s] | LIPM [N] |",
+        "|---|---|---|---|---|---|---|",
     ]
-    for case, w, lp in zip(cases, walker, lipm, strict=True):
+    for case, w, ws, lp in zip(cases, walker, walker_stepping, lipm, strict=True):
+        gain = (ws - w) * case.duration_s
         lines.append(
             f"| {case.direction}, {case.duration_s} s at {case.phase:.0%} of step {case.step} "
-            f"| {case.law} | {case.ground} | {w:.0f} | {lp:.2f} |"
+            f"| {case.law} | {case.ground} | {w:.0f} | {ws:.0f} | {gain:+.1f} | {lp:.2f} |"
         )
     return "\n".join(lines) + "\n"
 
@@ -160,6 +176,12 @@ def default_cases() -> list[PushCase]:
     ]
 
 
+def with_stepping(case: PushCase) -> PushCase:
+    return PushCase(
+        case.law, case.ground, case.direction, case.step, case.phase, case.duration_s, True
+    )
+
+
 def write_table(base_path: Path, out_path: Path, workers: int = 2) -> str:
     from walker_sim.robot.walker import load_walker
 
@@ -167,10 +189,13 @@ def write_table(base_path: Path, out_path: Path, workers: int = 2) -> str:
     cases = default_cases()
     robot = load_walker()
     foot = 2.0 * robot.left_foot.sole_half_size_m
-    walker = walker_thresholds(base_text, cases, workers=workers)
+    both = walker_thresholds(
+        base_text, [*cases, *(with_stepping(c) for c in cases)], workers=workers
+    )
+    walker, stepping = both[: len(cases)], both[len(cases) :]
     lipm = lipm_thresholds(
         base_text, cases, robot.total_mass_kg, 0.668, float(foot[0]), float(foot[1])
     )
-    table = markdown_table(cases, walker, lipm)
+    table = markdown_table(cases, walker, stepping, lipm)
     out_path.write_text(table)
     return table

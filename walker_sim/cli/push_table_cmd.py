@@ -1,0 +1,26 @@
+"""`walker-sim push-table`: the largest push each law survives, with and without stepping."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+
+def register(app: typer.Typer) -> None:
+    @app.command("push-table")
+    def push_table(
+        base: Annotated[
+            Path, typer.Argument(help="Base walker scenario (gait, ground and laws are varied).")
+        ] = Path("scenarios/walker/nominal_ecpt_rigid.yaml"),
+        out: Annotated[Path, typer.Option(help="Markdown table to write.")] = Path(
+            "push_recovery_table.md"
+        ),
+        workers: Annotated[int, typer.Option(min=1, help="Parallel processes.")] = 2,
+    ) -> None:
+        """Bisect (to 5 N) the largest forward and lateral 0.2 s push per law and ground,
+        ankle only and with step adjustment, beside the LIPM's figures (takes minutes)."""
+        from walker_sim.analysis.push_recovery import write_table
+
+        typer.echo(write_table(base, out, workers=workers))

@@ -1,5 +1,5 @@
 description: >-
-  Lateral (+y) push of 80 N for 0.2 s at mid single support of step 3 on rigid ground: beyond what any law absorbs with fixed footholds here (60 N); the walk falls. Step adjustment (controller.step_adjustment) is what such pushes need.
+  Forward push of 90 N for 0.2 s at mid single support of step 3 on rigid ground, CPT in x and eCPT in y, fixed footholds. The bisected threshold of this law here is 85 N (docs/push_recovery_table.md): the walk falls.
 model: walker
 gait:
   steps: 6
@@ -10,12 +10,12 @@ gait:
   initial_double_support_s: 1.2
   final_stand_s: 3.0
 controller:
-  sagittal: {law: cps}
+  sagittal: {law: cpt}
   lateral: {law: ecpt}
 walker:
   ground: {kind: rigid}
 pushes:
-  - force_n: [0, 80, 0]
+  - force_n: [90, 0, 0]
     duration_s: 0.2
     start: {step: 3, phase: 0.5}
     body: pelvis

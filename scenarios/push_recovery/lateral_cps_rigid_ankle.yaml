@@ -1,6 +1,7 @@
 description: >-
-  Forward push of 75 N for 0.2 s at mid single support of step 3 on rigid ground: cps in x survives it (threshold 85-90 N), eCPS and eCPT do not (70 N).
+  Lateral (+y, toward the swinging left foot) push of 0.35 x body weight (158 N) for 0.1 s at 50 % of the swing of step 3, rigid ground, CPS on both axes, fixed footholds (ankle only). Measured here: it walks on.
 model: walker
+seed: 7
 gait:
   steps: 6
   step_length_m: 0.25
@@ -11,12 +12,13 @@ gait:
   final_stand_s: 3.0
 controller:
   sagittal: {law: cps}
-  lateral: {law: ecpt}
+  lateral: {law: cps}
+  step_adjustment: {enabled: false}
 walker:
   ground: {kind: rigid}
 pushes:
-  - force_n: [75, 0, 0]
-    duration_s: 0.2
+  - force_n: [0, 158, 0]
+    duration_s: 0.1
     start: {step: 3, phase: 0.5}
     body: pelvis
 expect:

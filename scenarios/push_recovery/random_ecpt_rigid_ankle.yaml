@@ -1,6 +1,7 @@
 description: >-
-  Forward push of 75 N for 0.2 s at mid single support of step 3 on rigid ground: ecpt in x falls (threshold 70 N), CPS and CPT survive it (85-90 N). With fixed footholds a law of gain ~1 holds the CP error instead of reducing it.
+  Push of 158 N (0.35 x body weight) for 0.1 s at 50 % of the swing of step 3 in a horizontal direction drawn from seed 7, rigid ground, eCPT on both axes, fixed footholds (ankle only). Measured here: it walks on.
 model: walker
+seed: 7
 gait:
   steps: 6
   step_length_m: 0.25
@@ -12,12 +13,14 @@ gait:
 controller:
   sagittal: {law: ecpt}
   lateral: {law: ecpt}
+  step_adjustment: {enabled: false}
 walker:
   ground: {kind: rigid}
 pushes:
-  - force_n: [75, 0, 0]
-    duration_s: 0.2
+  - force_n: [158, 0, 0]
+    duration_s: 0.1
     start: {step: 3, phase: 0.5}
     body: pelvis
+    random_direction: true
 expect:
-  fall: true
+  fall: false

@@ -1,5 +1,5 @@
 description: >-
-  Forward push of 75 N for 0.2 s at mid single support of step 3 on rigid ground: cpt in x survives it (threshold 85-90 N), eCPS and eCPT do not (70 N).
+  Lateral (+y, toward the swinging foot) push of 95 N for 0.2 s at mid single support of step 3 on rigid ground, eCPS in x and eCPT in y, fixed footholds. The bisected threshold of this law here is 100 N (docs/push_recovery_table.md): the walk goes on (ending off its plan).
 model: walker
 gait:
   steps: 6
@@ -10,12 +10,12 @@ gait:
   initial_double_support_s: 1.2
   final_stand_s: 3.0
 controller:
-  sagittal: {law: cpt}
+  sagittal: {law: ecps}
   lateral: {law: ecpt}
 walker:
   ground: {kind: rigid}
 pushes:
-  - force_n: [75, 0, 0]
+  - force_n: [0, 95, 0]
     duration_s: 0.2
     start: {step: 3, phase: 0.5}
     body: pelvis

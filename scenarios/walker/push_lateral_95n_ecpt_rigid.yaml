@@ -1,5 +1,5 @@
 description: >-
-  Forward push of 75 N for 0.2 s at mid single support of step 3 on rigid ground: ecps in x falls (threshold 70 N), CPS and CPT survive it (85-90 N). With fixed footholds a law of gain ~1 holds the CP error instead of reducing it.
+  Lateral (+y, toward the swinging foot) push of 95 N for 0.2 s at mid single support of step 3 on rigid ground, eCPT in x and eCPT in y, fixed footholds. The bisected threshold of this law here is 100 N (docs/push_recovery_table.md): the walk goes on (ending off its plan).
 model: walker
 gait:
   steps: 6
@@ -10,14 +10,14 @@ gait:
   initial_double_support_s: 1.2
   final_stand_s: 3.0
 controller:
-  sagittal: {law: ecps}
+  sagittal: {law: ecpt}
   lateral: {law: ecpt}
 walker:
   ground: {kind: rigid}
 pushes:
-  - force_n: [75, 0, 0]
+  - force_n: [0, 95, 0]
     duration_s: 0.2
     start: {step: 3, phase: 0.5}
     body: pelvis
 expect:
-  fall: true
+  fall: false

@@ -1,0 +1,23 @@
+description: >-
+  Forward push of 90 N for 0.2 s at mid single support of step 3 on rigid ground, CPS in x and eCPT in y, fixed footholds. The bisected threshold of this law here is 95 N (docs/push_recovery_table.md): the walk goes on (ending off its plan).
+model: walker
+gait:
+  steps: 6
+  step_length_m: 0.25
+  step_width_m: 0.205
+  step_period_s: 1.2
+  double_support_s: 0.36
+  initial_double_support_s: 1.2
+  final_stand_s: 3.0
+controller:
+  sagittal: {law: cps}
+  lateral: {law: ecpt}
+walker:
+  ground: {kind: rigid}
+pushes:
+  - force_n: [90, 0, 0]
+    duration_s: 0.2
+    start: {step: 3, phase: 0.5}
+    body: pelvis
+expect:
+  fall: false

@@ -1,5 +1,5 @@
 description: >-
-  The paper's robot experiment (Sec. IV.B) as written: open loop in x, CPT with dT = 0.05 T_step in y, on the lawn. In this simulation an open-loop sagittal axis diverges within a few steps (the CP error grows by e^{omega T_step} ~ 100 per step with nothing to correct it), so the walk falls.
+  The paper's robot experiment (Sec. IV.B) as written: open loop in x, CPT with dT = 0.05 T_step in y, on the lawn. Measured here: it falls at 7.4 s (torso tilt; the ZMP saturated 2.3 s). The same open-loop x walk with eCPT in y arrives, so CPT's high lateral gain, not the open-loop axis alone, brings it down.
 model: walker
 gait:
   steps: 6

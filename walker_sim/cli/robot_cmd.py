@@ -24,9 +24,10 @@ def register(app: typer.Typer) -> None:
         verdict = "smaller" if ecpt.rms_adjustment_m < cpt.rms_adjustment_m else "not smaller"
         report = (
             "# The paper's robot experiment (Sec. IV.B), simulated\n\n"
-            "Lawn, 6 steps of 0.25 m, T_step 1.2 s (0.36 s double support), eCPS in x (an "
-            "open-loop x axis falls in this simulation), CPT (dT = 0.05 T_step) or eCPT "
-            "(dT = 3 T_step) in y. Plot: `robot_experiment_y.png`.\n\n"
+            "Lawn, 6 steps of 0.25 m, T_step 1.2 s (0.36 s double support), eCPS in x (with "
+            "the paper's open loop in x, the CPT walk falls at 7.4 s in this simulation), "
+            "CPT (dT = 0.05 T_step) or eCPT (dT = 3 T_step) in y. "
+            "Plot: `robot_experiment_y.png`.\n\n"
             + table
             + f"\nThe lateral ZMP adjustment under eCPT is {verdict} than under CPT "
             f"(RMS {ecpt.rms_adjustment_m:.4f} m vs {cpt.rms_adjustment_m:.4f} m), as the paper "

@@ -38,6 +38,11 @@ def test_short_bench_writes_every_figure(tmp_path: Path) -> None:
     ):
         assert _positive_finite(payload[key]), (key, payload[key])
     assert payload["ticks"] == 300
+    # b/a and c/a are tick rates over bare MuJoCo's (the definition), not time ratios.
+    bare = payload["bare_ticks_per_s"]
+    assert payload["ratio_full_vs_bare"] == pytest.approx(payload["full_ticks_per_s"] / bare)
+    assert payload["ratio_logged_vs_bare"] == pytest.approx(payload["logged_ticks_per_s"] / bare)
+    assert payload["ratio_full_vs_bare"] < 1.0  # the stack cannot beat physics alone
     assert set(payload["stages_us"]) == set(STAGES)
     # Every stage runs on every tick except logging (every 10th at 100 Hz): its median may be ~0.
     for stage, value in payload["stages_us"].items():

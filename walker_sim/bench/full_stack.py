@@ -77,13 +77,13 @@ class StackBench:
 
     @property
     def ratio_full_vs_bare(self) -> float:
-        """Wall time of (b) over (a) for the same simulated time."""
-        return self.bare_ticks_per_s / self.full_ticks_per_s
+        """b/a: tick rate of the full stack over bare MuJoCo's (1: as fast; 0.25: 4x slower)."""
+        return self.full_ticks_per_s / self.bare_ticks_per_s
 
     @property
     def ratio_logged_vs_bare(self) -> float:
-        """Wall time of (c) over (a) for the same simulated time."""
-        return self.bare_ticks_per_s / self.logged_ticks_per_s
+        """c/a: tick rate of the full stack with the scenario's logging over bare MuJoCo's."""
+        return self.logged_ticks_per_s / self.bare_ticks_per_s
 
     @property
     def unaccounted_us(self) -> float:

@@ -81,7 +81,7 @@ def register(app: typer.Typer) -> None:
             f"{result.control_period_s * 1e3:g} ms, "
             f"{result.physics_steps_per_tick} physics step(s) per tick"
         )
-        for column in ("", "ticks/s", "µs/tick", "× bare"):
+        for column in ("", "ticks/s", "µs/tick", "rate / bare"):
             table.add_column(column, justify="right" if column else "left")
         for label, rate in (
             ("(a) bare MuJoCo", result.bare_ticks_per_s),
@@ -89,9 +89,14 @@ def register(app: typer.Typer) -> None:
             ("(c) full stack + log", result.logged_ticks_per_s),
         ):
             table.add_row(
-                label, f"{rate:,.0f}", f"{1e6 / rate:.1f}", f"{result.bare_ticks_per_s / rate:.2f}"
+                label, f"{rate:,.0f}", f"{1e6 / rate:.1f}", f"{rate / result.bare_ticks_per_s:.3f}"
             )
         console.print(table)
+        console.print(
+            f"b/a = {result.ratio_full_vs_bare:.3f}, c/a = {result.ratio_logged_vs_bare:.3f}; "
+            f"logging costs {100.0 * (result.full_ticks_per_s / result.logged_ticks_per_s - 1):.1f} "
+            "% more wall time than (b)"
+        )
         stages = Table(title=f"per stage, profiled run of {result.profiled_ticks} ticks")
         for column in ("stage", "median µs/tick", "mean µs/tick"):
             stages.add_column(column, justify="left" if column == "stage" else "right")

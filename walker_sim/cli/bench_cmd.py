@@ -92,10 +92,10 @@ def register(app: typer.Typer) -> None:
                 label, f"{rate:,.0f}", f"{1e6 / rate:.1f}", f"{rate / result.bare_ticks_per_s:.3f}"
             )
         console.print(table)
+        overhead = 100.0 * (result.full_ticks_per_s / result.logged_ticks_per_s - 1.0)
         console.print(
             f"b/a = {result.ratio_full_vs_bare:.3f}, c/a = {result.ratio_logged_vs_bare:.3f}; "
-            f"logging costs {100.0 * (result.full_ticks_per_s / result.logged_ticks_per_s - 1):.1f} "
-            "% more wall time than (b)"
+            f"logging costs {overhead:.1f} % more wall time than (b)"
         )
         stages = Table(title=f"per stage, profiled run of {result.profiled_ticks} ticks")
         for column in ("stage", "median µs/tick", "mean µs/tick"):

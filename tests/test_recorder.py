@@ -93,6 +93,30 @@ def test_nan_never_reaches_a_json_message(tmp_path: Path) -> None:
             rec.log("/com", 0, {"x_m": float("nan")})
 
 
+@pytest.mark.parametrize(
+    ("message", "where"),
+    [
+        ({"a": 1.0, "b": float("inf")}, "/t.b"),
+        ({"a": 1.0, "v": [0.0, float("-inf"), 2.0]}, "/t.v"),
+        ({"a": float("inf"), "b": float("-inf")}, "/t.a"),  # their sum is nan, the first is named
+    ],
+)
+def test_every_non_finite_value_is_caught_and_named(
+    tmp_path: Path, message: dict[str, object], where: str
+) -> None:
+    with Recorder(tmp_path / "inf.mcap", {}) as rec:
+        rec.add_channel("/t", object_schema(list(message)))
+        with pytest.raises(SimulationDiverged, match=where.replace(".", r"\.")):
+            rec.log("/t", 0, message)
+
+
+def test_huge_finite_values_are_logged(tmp_path: Path) -> None:
+    # Their sum overflows to inf: the fast check must fall back to the exact one, not refuse.
+    with Recorder(tmp_path / "big.mcap", {}) as rec:
+        rec.add_channel("/t", object_schema(["a", "b", "v"]))
+        rec.log("/t", 0, {"a": 1e308, "b": 1e308, "v": [1e308, 1e308]})
+
+
 def test_not_an_mcap_file(tmp_path: Path) -> None:
     path = tmp_path / "x.mcap"
     path.write_bytes(b"hello world")

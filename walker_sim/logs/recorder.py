@@ -64,6 +64,18 @@ def object_schema(fields: Mapping[str, str] | Sequence[str]) -> dict[str, Any]:
 
 
 def _check_finite(message: Mapping[str, Any], topic: str) -> None:
+    # Fast path: a sum of floats is finite only if every term is (inf - inf is nan).
+    total = 0.0
+    try:
+        for value in message.values():
+            if isinstance(value, float):
+                total += value
+            elif isinstance(value, list | tuple):
+                total += math.fsum(v for v in value if isinstance(v, float))
+    except OverflowError:
+        total = math.inf
+    if math.isfinite(total):
+        return
     for key, value in message.items():
         if isinstance(value, float) and not math.isfinite(value):
             raise SimulationDiverged(f"non-finite value {value} for {topic}.{key}")

@@ -161,3 +161,55 @@ def test_stepping_that_never_triggers_leaves_the_walk_bit_for_bit(tmp_path: Path
     assert outcome_armed.metrics == outcome_off.metrics
     assert outcome_armed.events == outcome_off.events
     assert not any("step_adjusted" in e for e in outcome_armed.events)
+
+
+def test_touchdown_reanchoring_alone_never_predicts_and_follows_the_feet() -> None:
+    from walker_sim.control.step_adjustment import StepAdjuster
+    from walker_sim.core.footsteps import GaitParams, plan_footsteps
+
+    plan = plan_footsteps(GaitParams(steps=4, step_length_m=0.25), OMEGA)
+    params = StepAdjustmentParams(predict=False, landing_dead_band_m=0.03)
+    adjuster = StepAdjuster(params, OMEGA)
+    foothold = plan.footholds[2]
+    x, y = foothold.position_xy_m
+    # 2 cm off: within the band, the plan stays.
+    assert adjuster.touchdown(1.0, plan, 2, np.array([x - 0.02, y, 0.0])) is None
+    # 5 cm off on the next foothold: that one and every later one move by the landing error.
+    hold = plan.footholds[3]
+    moved = adjuster.touchdown(2.0, plan, 3, np.array([hold.position_xy_m[0] - 0.05, 0.1, 0.0]))
+    assert moved is not None and moved.kind == "landed"
+    assert moved.moved_xy_m[0] == pytest.approx(-0.05)
+    for before, after in zip(plan.footholds[3:], moved.plan.footholds[3:], strict=True):
+        assert after.position_xy_m[0] == pytest.approx(before.position_xy_m[0] - 0.05)
+    assert moved.plan.footholds[2] == plan.footholds[2]
+    # A push-sized CP error mid swing: no prediction without `predict`.
+    swing = SwingTrajectory.plan(
+        3.0, 0.8, np.array([0.0, 0.1, 0.0]), np.array([0.5, 0.1, 0.0]), 0.05
+    )
+    no_move = adjuster.update(
+        3.5,
+        moved.plan,
+        1,
+        np.array([0.6, 0.5]),
+        np.array([0.5, 0.0]),
+        np.array([0.5, -0.1]),
+        FOOT,
+        swing,
+        np.array([0.3, 0.1]),
+        0.0,
+        400.0,
+    )
+    assert no_move is None
+
+
+@pytest.mark.slow
+def test_a_ten_step_cpt_walk_stays_up() -> None:
+    # Regression: with a fixed plan, foot placement errors added up over ten steps and the CPT walk
+    # on rigid ground stood 7 cm behind its plan at the end and fell in the final stand.
+    path = Path(__file__).parents[1] / "scenarios/walker/nominal_cpt_rigid.yaml"
+    text = path.read_text().replace("steps: 6", "steps: 10")
+    assert "steps: 10" in text
+    scenario = parse_scenario(text, str(path), "ten_steps")
+    outcome, _ = run_scenario(LoadedScenario(scenario, None, text), None)
+    assert not outcome.fell, outcome.fall_reason
+    assert outcome.metrics["final_position_error_m"] < 0.05

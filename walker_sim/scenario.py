@@ -137,6 +137,11 @@ class ControllerConfig(StrictModel):
     zmp_margin_m: Annotated[float, Field(ge=0.0, le=0.05, allow_inf_nan=False)] = 0.03
     """Project the desired ZMP this far inside each sole's edges (full-body model; 0: the edge)."""
     step_adjustment: StepAdjustmentConfig = StepAdjustmentConfig()
+    touchdown_replan_m: Annotated[float, Field(gt=0.0, le=0.5, allow_inf_nan=False)] | None = 0.03
+    """Full body: a foot that lands farther than this from its planned foothold moves the rest of
+    the plan with it (the plan follows the feet; without it foot placement errors add up, and a
+    10-step CPT walk ended 7 cm behind its plan and fell; 1 cm made eCPT on the lawn fall, 3 cm
+    kept all eight 10-step walks up). null: the paper's fixed plan."""
 
 
 class LipmConfig(StrictModel):

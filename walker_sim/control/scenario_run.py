@@ -105,8 +105,12 @@ def build_plan(
     return plan_from_footholds(gait, footholds, omega)
 
 
-def step_adjustment_params(config: StepAdjustmentConfig) -> StepAdjustmentParams | None:
-    if not config.enabled:
+def step_adjustment_params(
+    config: StepAdjustmentConfig, touchdown_replan_m: float | None = None
+) -> StepAdjustmentParams | None:
+    """The adjuster's limits: predictions when step adjustment is on; touchdown re-anchoring
+    alone (no predictions) when only `touchdown_replan_m` is set; None when neither."""
+    if not config.enabled and touchdown_replan_m is None:
         return None
     return StepAdjustmentParams(
         max_step_length_m=config.max_step_length_m,
@@ -115,6 +119,8 @@ def step_adjustment_params(config: StepAdjustmentConfig) -> StepAdjustmentParams
         min_swing_time_left_s=config.min_swing_time_left_s,
         max_swing_time_left_s=config.max_swing_time_left_s,
         dead_band_m=config.dead_band_m,
+        landing_dead_band_m=touchdown_replan_m,
+        predict=config.enabled,
     )
 
 
@@ -174,7 +180,9 @@ class WalkerRun:
             double_support_zmp=cfg.double_support_zmp,
             zmp_margin_m=scenario.controller.zmp_margin_m,
             zmp_damping_per_s=scenario.controller.zmp_damping_per_s,
-            step_adjustment=step_adjustment_params(scenario.controller.step_adjustment),
+            step_adjustment=step_adjustment_params(
+                scenario.controller.step_adjustment, scenario.controller.touchdown_replan_m
+            ),
         )
         self.controller = WalkingController(
             robot, self.plan, self.params, initial_q_pin(robot, qpos0)
@@ -505,15 +513,25 @@ class WalkerRun:
         for adjustment in adjuster.adjustments[self._adjustments_reported :]:
             x, y = adjustment.landing_xy_m
             dx, dy = adjustment.offset_from_original_xy_m
-            why = "its foot landed there" if adjustment.kind == "landed" else "the predicted CP"
+            mx, my = adjustment.moved_xy_m
+            if adjustment.kind == "landed":
+                self._event(
+                    adjustment.time_s,
+                    "foothold_moved",
+                    f"foot of step {adjustment.step_index} is down at ({x:.3f}, {y:.3f}) m, "
+                    f"{mx:+.3f}, {my:+.3f} m from its foothold: the rest of the plan follows",
+                    step=adjustment.step_index,
+                    landing_xy_m=[x, y],
+                    moved_xy_m=[mx, my],
+                )
+                continue
             self._event(
                 adjustment.time_s,
                 "step_adjusted",
-                f"step {adjustment.step_index} lands at ({x:.3f}, {y:.3f}) m ({why}), "
+                f"step {adjustment.step_index} lands at ({x:.3f}, {y:.3f}) m (the predicted CP), "
                 f"{dx:+.3f}, {dy:+.3f} m from its plan, "
                 f"{adjustment.time_left_s:.3f} s before touchdown",
                 step=adjustment.step_index,
-                reason=adjustment.kind,
                 landing_xy_m=[x, y],
                 offset_xy_m=[dx, dy],
             )

@@ -75,12 +75,23 @@ class StepAdjustmentParams:
     min_swing_time_left_s: float = 0.10
     max_swing_time_left_s: float = 0.45
     dead_band_m: float = 0.04
+    landing_dead_band_m: float | None = (
+        None  # re-anchor a landed foot beyond this (None: dead_band_m)
+    )
+    predict: bool = True  # False: only follow where feet land (touchdown re-anchoring)
     min_target_change_m: float = 0.005
     min_replan_interval_s: float = 0.01
     contact_force_n: float = 30.0  # a swing foot carrying more is on the ground: hold its target
     swing_settle_s: float = 0.10  # a re-planned swing reaches its landing point this long early
 
     def __post_init__(self) -> None:
+        if self.landing_dead_band_m is not None and not (
+            math.isfinite(self.landing_dead_band_m) and self.landing_dead_band_m >= 0.0
+        ):
+            raise InputError(
+                f"StepAdjustmentParams.landing_dead_band_m = {self.landing_dead_band_m!r} is "
+                "invalid: expected a finite number >= 0"
+            )
         for name in (
             "max_step_length_m",
             "max_step_width_m",
@@ -300,6 +311,7 @@ class Adjustment:
     landing_xy_m: XY
     offset_from_original_xy_m: XY  # landing point minus where it was planned before this step
     time_left_s: float
+    moved_xy_m: XY = (0.0, 0.0)  # how far this re-plan moved the footholds
 
 
 class StepAdjuster:
@@ -347,6 +359,8 @@ class StepAdjuster:
         loaded = swing_foot_force_z_n > params.contact_force_n
         if loaded and time_left < 0.5 * swing.duration_s:
             return self.touchdown(time_s, plan, landing_index, swing_foot_xy_m, swing)
+        if not params.predict:
+            return None
         if loaded or landing_index in self._landed or time_left < params.min_swing_time_left_s:
             return None
         if time_left > params.max_swing_time_left_s:
@@ -391,6 +405,7 @@ class StepAdjuster:
             ),
             target,
             time_left,
+            move,
         )
 
     def touchdown(
@@ -412,7 +427,10 @@ class StepAdjuster:
         hold = plan.footholds[foothold_index]
         error = np.asarray(sole_xy_m, dtype=float)[0:2] - np.asarray(hold.position_xy_m)
         size = math.hypot(float(error[0]), float(error[1]))
-        if size <= 1e-9 or (foothold_index not in self._moved and size <= self.params.dead_band_m):
+        band = self.params.dead_band_m
+        if self.params.landing_dead_band_m is not None:
+            band = self.params.landing_dead_band_m
+        if size <= 1e-9 or (foothold_index not in self._moved and size <= band):
             return None
         footholds = translated_footholds(plan.footholds, foothold_index, error)
         landing = footholds[foothold_index]
@@ -434,6 +452,7 @@ class StepAdjuster:
             new_swing,
             np.asarray(landing.position_xy_m),
             time_left,
+            error,
         )
 
     def _record(
@@ -445,6 +464,7 @@ class StepAdjuster:
         swing: SwingTrajectory | None,
         landing_xy_m: NDArray[np.float64],
         time_left_s: float,
+        moved_xy_m: NDArray[np.float64],
     ) -> Adjustment:
         moved = (
             landing_xy_m - self._original_landing
@@ -460,6 +480,7 @@ class StepAdjuster:
             landing_xy_m=(float(landing_xy_m[0]), float(landing_xy_m[1])),
             offset_from_original_xy_m=(float(moved[0]), float(moved[1])),
             time_left_s=time_left_s,
+            moved_xy_m=(float(moved_xy_m[0]), float(moved_xy_m[1])),
         )
         self.adjustments.append(adjustment)
         return adjustment

@@ -1,5 +1,5 @@
 description: >-
-  The paper's robot experiment (Sec. IV.B) as written: open loop in x, CPT with dT = 0.05 T_step in y, on the lawn. Measured here: it falls at 7.4 s (torso tilt; the ZMP saturated 2.3 s). The same open-loop x walk with eCPT in y arrives, so CPT's high lateral gain, not the open-loop axis alone, brings it down.
+  The paper's robot experiment (Sec. IV.B) as written: open loop in x, CPT with dT = 0.05 T_step in y, on the lawn. Measured here: it walks and stops 5.2 cm from the planned stop (with a fixed plan, touchdown_replan_m: null, it fell at 7.4 s).
 model: walker
 gait:
   steps: 6
@@ -15,4 +15,4 @@ controller:
 walker:
   ground: {kind: lawn}
 expect:
-  fall: true
+  fall: false

@@ -1,5 +1,5 @@
 description: >-
-  The paper's robot experiment (Sec. IV.B) as written: open loop in x (playback of the plan, no CP law and no eq. (9) on that axis), eCPT with dT = 3 T_step in y, on the lawn. Measured here: it walks and stops 4.1 cm from the planned stop (max CP error 0.13 m); the stiff position-controlled robot tracks the planned sagittal CoM without feedback over these 6 steps.
+  The paper's robot experiment (Sec. IV.B) as written: open loop in x (playback of the plan, no CP law and no eq. (9) on that axis), eCPT with dT = 3 T_step in y, on the lawn. Measured here: it walks and stops off the plan; with a fixed plan (touchdown_replan_m: null) 4.1 cm from the stop (max CP error 0.13 m); the stiff position-controlled robot tracks the planned sagittal CoM without feedback over these 6 steps.
 model: walker
 gait:
   steps: 6

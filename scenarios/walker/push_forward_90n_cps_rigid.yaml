@@ -1,5 +1,5 @@
 description: >-
-  Forward push of 90 N for 0.2 s at mid single support of step 3 on rigid ground, CPS in x and eCPT in y, fixed footholds. The bisected threshold of this law here is 95 N (docs/push_recovery_table.md): the walk goes on (ending off its plan).
+  Forward push of 90 N for 0.2 s at mid single support of step 3 on rigid ground, CPS in x and eCPT in y, fixed footholds. The bisected threshold of this law here is 90 N (docs/push_recovery_table.md): the walk goes on.
 model: walker
 gait:
   steps: 6

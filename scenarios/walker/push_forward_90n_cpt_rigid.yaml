@@ -1,5 +1,5 @@
 description: >-
-  Forward push of 90 N for 0.2 s at mid single support of step 3 on rigid ground, CPT in x and eCPT in y, fixed footholds. The bisected threshold of this law here is 85 N (docs/push_recovery_table.md): the walk falls.
+  Forward push of 90 N for 0.2 s at mid single support of step 3 on rigid ground, CPT in x and eCPT in y, fixed footholds. The bisected threshold of this law here is 135 N (docs/push_recovery_table.md): the walk goes on.
 model: walker
 gait:
   steps: 6
@@ -20,4 +20,4 @@ pushes:
     start: {step: 3, phase: 0.5}
     body: pelvis
 expect:
-  fall: true
+  fall: false

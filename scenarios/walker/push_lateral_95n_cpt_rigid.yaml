@@ -1,5 +1,5 @@
 description: >-
-  Lateral (+y, toward the swinging foot) push of 95 N for 0.2 s at mid single support of step 3 on rigid ground, CPT in x and eCPT in y, fixed footholds. The bisected threshold of this law here is 80 N (docs/push_recovery_table.md): the walk falls.
+  Lateral (+y, toward the swinging foot) push of 95 N for 0.2 s at mid single support of step 3 on rigid ground, CPT in x and eCPT in y, fixed footholds. The bisected threshold of this law here is 75 N (docs/push_recovery_table.md): the walk falls.
 model: walker
 gait:
   steps: 6

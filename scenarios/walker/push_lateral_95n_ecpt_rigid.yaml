@@ -1,5 +1,5 @@
 description: >-
-  Lateral (+y, toward the swinging foot) push of 95 N for 0.2 s at mid single support of step 3 on rigid ground, eCPT in x and eCPT in y, fixed footholds. The bisected threshold of this law here is 100 N (docs/push_recovery_table.md): the walk goes on (ending off its plan).
+  Lateral (+y, toward the swinging foot) push of 95 N for 0.2 s at mid single support of step 3 on rigid ground, eCPT in x and eCPT in y, fixed footholds. The bisected threshold of this law here is 90 N (docs/push_recovery_table.md): the walk falls.
 model: walker
 gait:
   steps: 6
@@ -20,4 +20,4 @@ pushes:
     start: {step: 3, phase: 0.5}
     body: pelvis
 expect:
-  fall: false
+  fall: true

@@ -24,8 +24,8 @@ def register(app: typer.Typer) -> None:
         verdict = "smaller" if ecpt.rms_adjustment_m < cpt.rms_adjustment_m else "not smaller"
         report = (
             "# The paper's robot experiment (Sec. IV.B), simulated\n\n"
-            "Lawn, 6 steps of 0.25 m, T_step 1.2 s (0.36 s double support), eCPS in x (with "
-            "the paper's open loop in x, the CPT walk falls at 7.4 s in this simulation), "
+            "Lawn, 6 steps of 0.25 m, T_step 1.2 s (0.36 s double support), eCPS in x (the "
+            "paper's open loop in x is scenarios/walker/paper_robot_openloop_*), "
             "CPT (dT = 0.05 T_step) or eCPT (dT = 3 T_step) in y. "
             "Plot: `robot_experiment_y.png`.\n\n"
             + table

@@ -69,7 +69,7 @@ class StepAdjustmentParams:
     [``min_step_width_m``, ``max_step_width_m``].
     """
 
-    max_step_length_m: float = 0.45
+    max_step_length_m: float = 0.35
     max_step_width_m: float = 0.45
     min_step_width_m: float = 0.18
     min_swing_time_left_s: float = 0.10

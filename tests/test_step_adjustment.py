@@ -3,7 +3,6 @@ seeded push directions, and stepping off (or never triggered) leaving the walk b
 
 from __future__ import annotations
 
-import hashlib
 import math
 from pathlib import Path
 
@@ -20,6 +19,7 @@ from walker_sim.control.swing import SwingTrajectory
 from walker_sim.core.footsteps import Foothold
 from walker_sim.core.zmp import SupportPolygon, foot_rectangle_xy_m
 from walker_sim.errors import InputError, ScenarioError
+from walker_sim.logs.reader import iter_messages
 from walker_sim.runner import run_scenario
 from walker_sim.scenario import LoadedScenario, parse_scenario
 from walker_sim.scenario_convert import push_force_world_n
@@ -136,31 +136,47 @@ def test_step_adjustment_is_refused_on_the_lipm() -> None:
         parse_scenario(text, "t.yaml", "t")
 
 
-def _log_digest(text: str, path: Path) -> str:
+def _log_messages(text: str, path: Path) -> list[tuple[str, int, bytes]]:
+    """Every message of the run's log (the metadata, which holds the scenario text, aside)."""
     scenario = parse_scenario(text, "<test>", "nominal")
     run_scenario(LoadedScenario(scenario, None, text), path)
-    return hashlib.sha256(path.read_bytes()).hexdigest()
+    return list(iter_messages(path))
 
 
 @pytest.mark.slow
 def test_stepping_that_never_triggers_leaves_the_walk_bit_for_bit(tmp_path: Path) -> None:
     base = (Path(__file__).parents[1] / "scenarios/walker/nominal_ecpt_rigid.yaml").read_text()
-    off = _log_digest(base, tmp_path / "off.mcap")
-    # Scenario text differs only in the adjuster's settings: the logs embed the scenario YAML,
-    # so compare everything but the metadata by rerunning with the same text twice as a control.
-    assert off == _log_digest(base, tmp_path / "off2.mcap")
     armed = base.replace(
         "controller:\n", "controller:\n  step_adjustment: {enabled: true, dead_band_m: 0.5}\n", 1
     )
     assert armed != base
-    scenario = parse_scenario(armed, "<test>", "nominal")
-    outcome_armed, _ = run_scenario(LoadedScenario(scenario, None, armed), None)
-    outcome_off, _ = run_scenario(
-        LoadedScenario(parse_scenario(base, "<test>", "nominal"), None, base), None
+    off = _log_messages(base, tmp_path / "off.mcap")
+    on = _log_messages(armed, tmp_path / "armed.mcap")
+    assert len(off) > 1000
+    assert on == off  # every topic, timestamp and payload byte
+    assert not any(b"step_adjusted" in data for topic, _, data in on if topic == "/events")
+
+
+def test_scenario_defaults_are_the_adjusters_defaults() -> None:
+    from walker_sim.control.scenario_run import step_adjustment_params
+    from walker_sim.scenario import StepAdjustmentConfig
+
+    from_config = step_adjustment_params(StepAdjustmentConfig(enabled=True))
+    assert from_config == StepAdjustmentParams()
+
+
+def test_swing_accelerations_match_finite_differences() -> None:
+    swing = SwingTrajectory.plan(
+        1.0, 0.84, np.array([0.0, 0.1, 0.0]), np.array([0.5, 0.1, 0.1]), 0.05
     )
-    assert outcome_armed.metrics == outcome_off.metrics
-    assert outcome_armed.events == outcome_off.events
-    assert not any("step_adjusted" in e for e in outcome_armed.events)
+    adjusted = replanned_swing(swing, 1.5, np.array([0.7, 0.35, 0.0]), settle_s=0.1)
+    h = 1e-6
+    for trajectory, times in ((swing, (1.2, 1.6)), (adjusted, (1.55, 1.8))):
+        for t in times:
+            fd_z = (trajectory.height(t + h)[1] - trajectory.height(t - h)[1]) / (2 * h)
+            assert fd_z == pytest.approx(trajectory.height_acceleration(t), abs=1e-4)
+            fd_xy = (trajectory.horizontal(t + h)[1] - trajectory.horizontal(t - h)[1]) / (2 * h)
+            assert np.allclose(fd_xy, trajectory.horizontal_acceleration(t), atol=1e-4)
 
 
 def test_touchdown_reanchoring_alone_never_predicts_and_follows_the_feet() -> None:
@@ -172,6 +188,10 @@ def test_touchdown_reanchoring_alone_never_predicts_and_follows_the_feet() -> No
     adjuster = StepAdjuster(params, OMEGA)
     foothold = plan.footholds[2]
     x, y = foothold.position_xy_m
+    # A foot still in the air (no load) is not down: nothing moves, and it is checked again later.
+    x0, y0 = plan.footholds[3].position_xy_m
+    late = adjuster.touchdown(1.5, plan, 3, np.array([x0 - 0.05, y0, 0.0]), foot_force_z_n=5.0)
+    assert late is None
     # 2 cm off: within the band, the plan stays.
     assert adjuster.touchdown(1.0, plan, 2, np.array([x - 0.02, y, 0.0])) is None
     # 5 cm off on the next foothold: that one and every later one move by the landing error.

@@ -25,6 +25,7 @@ import numpy as np
 from ruamel.yaml import YAML
 
 from walker_sim.core.capture_point import LawSpec
+from walker_sim.core.footsteps import plan_footsteps
 from walker_sim.lipm.simulator import LipmParams, LipmPush, simulate
 from walker_sim.runner import prepare_run
 from walker_sim.scenario import LoadedScenario, parse_scenario
@@ -127,8 +128,6 @@ def lipm_thresholds(
     for case in cases:
         law = LawSpec(kind=case.law)  # type: ignore[arg-type]
         probe = parse_scenario(_scenario_text(base_text, case, 1.0), "<push table>", "push")
-        from walker_sim.core.footsteps import plan_footsteps
-
         plan = plan_footsteps(gait, params.omega_per_s)
         start = push_start_time_s(probe.pushes[0].start, plan)
         dx, dy = DIRECTIONS[case.direction]

@@ -459,8 +459,9 @@ class WalkerRun:
                 )
                 last_segment = sample.segment_index
             self._touchdowns(t_s, est)
-            if controller.step_adjuster is not None:
-                self._adjustment_events(controller.step_adjuster)
+            adjuster = controller.step_adjuster
+            if adjuster is not None and len(adjuster.adjustments) > self._adjustments_reported:
+                self._adjustment_events(adjuster)
             robot.ctrl_from_q_joints(q_target, out=data.ctrl)
             if tick % self.monitor_every == 0:
                 self._monitor(truth)

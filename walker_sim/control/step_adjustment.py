@@ -187,65 +187,31 @@ class AdjustedSwing(SwingTrajectory):
     above ground before arrival (column 0) and in the time since arrival after it (column 1).
     """
 
-    arrival_s: float = 0.0
-    vertical_coefficients: NDArray[np.float64] | None = None
+    arrival_s: float
+    vertical_coefficients: NDArray[np.float64]
 
-    def horizontal(self, t_s: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-        tau = min(max(t_s - self.start_time_s, 0.0), self.arrival_s)
-        powers = np.array([1.0, tau, tau**2, tau**3, tau**4, tau**5])
-        dpowers = np.array([0.0, 1.0, 2 * tau, 3 * tau**2, 4 * tau**3, 5 * tau**4])
-        return powers @ self.coefficients, dpowers @ self.coefficients
+    @property
+    def horizontal_duration_s(self) -> float:
+        return self.arrival_s
+
+    def _vertical_piece(self, t_s: float) -> tuple[float, int]:
+        """(time into the piece, column of `vertical_coefficients`) at ``t_s``."""
+        tau = min(max(t_s - self.start_time_s, 0.0), self.duration_s)
+        if tau > self.arrival_s:
+            return min(tau - self.arrival_s, self.duration_s - self.arrival_s), 1
+        return tau, 0
 
     def height(self, t_s: float) -> tuple[float, float]:
-        c = self.vertical_coefficients
-        if c is None:
-            return super().height(t_s)
-        tau = min(max(t_s - self.start_time_s, 0.0), self.duration_s)
-        column = 0
-        if tau > self.arrival_s:
-            tau, column = min(tau - self.arrival_s, self.duration_s - self.arrival_s), 1
+        tau, column = self._vertical_piece(t_s)
+        c = self.vertical_coefficients[:, column]
         powers = np.array([1.0, tau, tau**2, tau**3, tau**4, tau**5])
         dpowers = np.array([0.0, 1.0, 2 * tau, 3 * tau**2, 4 * tau**3, 5 * tau**4])
-        return self.ground_z_m + float(powers @ c[:, column]), float(dpowers @ c[:, column])
+        return self.ground_z_m + float(powers @ c), float(dpowers @ c)
 
     def height_acceleration(self, t_s: float) -> float:
-        c = self.vertical_coefficients
-        if c is None:
-            return _bump_acceleration(self, t_s)
-        tau = min(max(t_s - self.start_time_s, 0.0), self.duration_s)
-        column = 0
-        if tau > self.arrival_s:
-            tau, column = min(tau - self.arrival_s, self.duration_s - self.arrival_s), 1
+        tau, column = self._vertical_piece(t_s)
         ddpowers = np.array([0.0, 0.0, 2.0, 6.0 * tau, 12.0 * tau**2, 20.0 * tau**3])
-        return float(ddpowers @ c[:, column])
-
-
-def _bump_acceleration(swing: SwingTrajectory, t_s: float) -> float:
-    """Second derivative of SwingTrajectory.height: h 64 d²/dt² [s³ (1 − s)³]."""
-    span = swing.end_time_s - swing.bump_start_s
-    if span <= 0.0 or not (swing.bump_start_s < t_s < swing.end_time_s):
-        return 0.0
-    s = (t_s - swing.bump_start_s) / span
-    f2 = 6 * s * (1 - s) ** 3 - 18 * s**2 * (1 - s) ** 2 + 6 * s**3 * (1 - s)
-    return swing.height_m * 64.0 * f2 / span**2
-
-
-def _height_state(swing: SwingTrajectory, t_s: float) -> tuple[float, float, float]:
-    """(height above ground [m], its rate, its acceleration) of any swing at ``t_s``."""
-    z, dz = swing.height(t_s)
-    if isinstance(swing, AdjustedSwing):
-        ddz = swing.height_acceleration(t_s)
-    else:
-        ddz = _bump_acceleration(swing, t_s)
-    return z - swing.ground_z_m, dz, ddz
-
-
-def swing_acceleration(swing: SwingTrajectory, time_s: float) -> NDArray[np.float64]:
-    """(x, y, yaw) acceleration of a swing at ``time_s`` (clamped to its horizontal motion)."""
-    end = swing.arrival_s if isinstance(swing, AdjustedSwing) else swing.duration_s
-    tau = min(max(time_s - swing.start_time_s, 0.0), end)
-    ddpowers = np.array([0.0, 0.0, 2.0, 6.0 * tau, 12.0 * tau**2, 20.0 * tau**3])
-    return ddpowers @ swing.coefficients
+        return float(ddpowers @ self.vertical_coefficients[:, column])
 
 
 def replanned_swing(
@@ -265,12 +231,13 @@ def replanned_swing(
     coefficients = quintic_coefficients(
         position,
         velocity,
-        swing_acceleration(swing, time_s),
+        swing.horizontal_acceleration(time_s),
         np.asarray(end_xy_yaw, dtype=float),
         arrival,
     )
     clearance = 0.6 * swing.height_m if clearance_m is None else clearance_m
-    z0, dz0, ddz0 = _height_state(swing, time_s)
+    z_abs, dz0 = swing.height(time_s)
+    z0, ddz0 = z_abs - swing.ground_z_m, swing.height_acceleration(time_s)
     z_hold = max(z0, clearance)
     up = quintic_coefficients(
         np.array([z0]), np.array([dz0]), np.array([ddz0]), np.array([z_hold]), arrival
@@ -415,13 +382,17 @@ class StepAdjuster:
         foothold_index: int,
         sole_xy_m: NDArray[np.float64],
         swing: SwingTrajectory | None = None,
+        foot_force_z_n: float = math.inf,
     ) -> Adjustment | None:
         """Once per foothold, when its foot is down (early in the swing, or at the start of the
         next step): if the foot was sent elsewhere by a prediction, or it stands more than the
         dead band from its foothold, that foothold and all later ones move to where it is, so that
         the stance foot is held where it stands. ``swing``: the swing still under way, re-planned to
-        end at the foot."""
+        end at the foot. A foot carrying no more than ``contact_force_n`` is not down yet (a late
+        foot, read mid-air): nothing happens until it is."""
         if foothold_index in self._landed or foothold_index >= len(plan.footholds):
+            return None
+        if foot_force_z_n <= self.params.contact_force_n:
             return None
         self._landed.add(foothold_index)
         hold = plan.footholds[foothold_index]

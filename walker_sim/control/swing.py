@@ -82,12 +82,23 @@ class SwingTrajectory:
     def end_time_s(self) -> float:
         return self.start_time_s + self.duration_s
 
+    @property
+    def horizontal_duration_s(self) -> float:
+        """How long the horizontal quintic runs from `start_time_s` (the whole swing here)."""
+        return self.duration_s
+
     def horizontal(self, t_s: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-        """(x, y, yaw) and its rate at time t_s (clamped to the swing)."""
-        tau = min(max(t_s - self.start_time_s, 0.0), self.duration_s)
+        """(x, y, yaw) and its rate at time t_s (clamped to the horizontal motion)."""
+        tau = min(max(t_s - self.start_time_s, 0.0), self.horizontal_duration_s)
         powers = np.array([1.0, tau, tau**2, tau**3, tau**4, tau**5])
         dpowers = np.array([0.0, 1.0, 2 * tau, 3 * tau**2, 4 * tau**3, 5 * tau**4])
         return powers @ self.coefficients, dpowers @ self.coefficients
+
+    def horizontal_acceleration(self, t_s: float) -> NDArray[np.float64]:
+        """(x, y, yaw) acceleration at time t_s (clamped to the horizontal motion)."""
+        tau = min(max(t_s - self.start_time_s, 0.0), self.horizontal_duration_s)
+        ddpowers = np.array([0.0, 0.0, 2.0, 6.0 * tau, 12.0 * tau**2, 20.0 * tau**3])
+        return ddpowers @ self.coefficients
 
     def height(self, t_s: float) -> tuple[float, float]:
         """Sole height above ground [m] and its rate: h * 64 s^3 (1-s)^3, at rest at both ends."""
@@ -98,3 +109,12 @@ class SwingTrajectory:
         z = self.height_m * 64.0 * s**3 * (1.0 - s) ** 3
         dz = self.height_m * 64.0 * (3 * s**2 * (1 - s) ** 3 - 3 * s**3 * (1 - s) ** 2) / span
         return self.ground_z_m + z, dz
+
+    def height_acceleration(self, t_s: float) -> float:
+        """Second time derivative of the sole height [m/s²]: h 64 d²/dt² [s³ (1 − s)³]."""
+        span = self.end_time_s - self.bump_start_s
+        if span <= 0.0 or not (self.bump_start_s < t_s < self.end_time_s):
+            return 0.0
+        s = (t_s - self.bump_start_s) / span
+        f2 = 6 * s * (1 - s) ** 3 - 18 * s**2 * (1 - s) ** 2 + 6 * s**3 * (1 - s)
+        return self.height_m * 64.0 * f2 / span**2

@@ -291,10 +291,12 @@ class WalkingController:
             return False
         if sample.swing_foot < 0:  # double support: the foot that just landed is the stance foot
             stance = 0 if sample.foot_foothold[0] == segment.index else 1
-            if float(est.foot_force_z_n[stance]) <= adjuster.params.contact_force_n:
-                return False  # a late foot: hold the plan until it is down where it lands
             adjustment = adjuster.touchdown(
-                time_s, self.plan, segment.index, est.sole_position_m[stance]
+                time_s,
+                self.plan,
+                segment.index,
+                est.sole_position_m[stance],
+                foot_force_z_n=float(est.foot_force_z_n[stance]),
             )
         else:
             adjustment = adjuster.update(

@@ -10,8 +10,11 @@ import numpy as np
 import pytest
 
 from walker_sim.control.step_adjustment import (
+    StepAdjuster,
     StepAdjustmentParams,
+    clamp_to_com_reach,
     clamp_to_reach,
+    predicted_com_xy_m,
     predicted_cp_offset_xy_m,
     replanned_swing,
 )
@@ -64,6 +67,70 @@ def test_offset_is_the_cp_error_left_at_touchdown_with_the_zmp_on_the_foot_edge(
     assert delta[1] > 0.1  # it must step out toward the push
 
 
+def test_predicted_com_is_the_lipm_with_the_zmp_held() -> None:
+    com = np.array([0.45, -0.02])
+    cp = np.array([0.62, 0.05])  # xi - c = cdot / omega
+    p = np.array([0.57, -0.1])
+    t_s = 0.3
+    c, v = com.copy(), OMEGA * (cp - com)
+    dt = 1e-5
+    for _ in range(round(t_s / dt)):  # semi-implicit Euler of cddot = omega^2 (c - p)
+        v += dt * OMEGA**2 * (c - p)
+        c += dt * v
+    assert np.allclose(predicted_com_xy_m(com, cp, p, OMEGA, t_s), c, atol=2e-5)
+    assert np.allclose(predicted_com_xy_m(com, cp, p, OMEGA, 0.0), com)
+
+
+def test_com_reach_shortens_a_move_but_never_turns_it_round() -> None:
+    stance = Foothold("right", (0.5, -0.1), 0.0)
+    com_td = np.array([0.6, 0.0])
+    current = np.array([0.75, 0.1])
+    # 0.25 m ahead of the CoM: pulled back to 0.15 m ahead, sideways untouched.
+    far = clamp_to_com_reach(np.array([0.85, 0.14]), current, com_td, stance, 0.15)
+    assert far == pytest.approx([0.75, 0.14])
+    # Within reach: unchanged.
+    near = clamp_to_com_reach(np.array([0.72, 0.12]), current, com_td, stance, 0.15)
+    assert near == pytest.approx([0.72, 0.12])
+    # The CoM lags so far that the planned landing itself is out of reach: the move forward is
+    # cancelled, not reversed (the foot keeps its planned landing, it is not pulled back).
+    lagging = clamp_to_com_reach(np.array([0.85, 0.1]), current, np.array([0.5, 0.0]), stance, 0.15)
+    assert lagging == pytest.approx([0.75, 0.1])
+    # Along the stance foot's own x: a stance foot turned by 90 degrees limits y instead.
+    turned = Foothold("right", (0.5, -0.1), math.pi / 2)
+    out = clamp_to_com_reach(np.array([0.3, 0.4]), np.array([0.3, 0.1]), com_td, turned, 0.15)
+    assert out == pytest.approx([0.3, 0.15])
+
+
+def test_a_forward_push_steps_no_further_than_the_com_reaches() -> None:
+    from walker_sim.core.footsteps import GaitParams, plan_footsteps
+
+    plan = plan_footsteps(GaitParams(steps=4, step_length_m=0.25), OMEGA)
+    stance, landing = plan.footholds[2], plan.footholds[3]
+    support = SupportPolygon.from_vertices(
+        foot_rectangle_xy_m(stance.position_xy_m, 0.1675, 0.11, stance.yaw_rad)
+    )
+    swing = SwingTrajectory.plan(
+        3.0,
+        0.84,
+        np.array([plan.footholds[1].position_xy_m[0], plan.footholds[1].position_xy_m[1], 0.0]),
+        np.array([landing.position_xy_m[0], landing.position_xy_m[1], 0.0]),
+        0.05,
+    )
+    p_ref = np.array(stance.position_xy_m)
+    cp_ref = p_ref + np.array([0.05, 0.0])
+    cp = cp_ref + np.array([0.15, 0.0])  # a hard forward push
+    args = (3.6, plan, 2, cp, cp_ref, p_ref, support, swing, np.array([0.3, 0.1]), 0.0, 400.0)
+    free = StepAdjuster(StepAdjustmentParams(max_reach_from_com_m=None), OMEGA).update(*args)
+    com = p_ref + np.array([-0.1, 0.0])  # the CoM still well behind the stance foot
+    limited = StepAdjuster(StepAdjustmentParams(), OMEGA).update(*args, com_xy_m=com)
+    assert free is not None and limited is not None
+    time_left = swing.end_time_s - 3.6
+    p_edge = np.array(support.project_point(float(p_ref[0]) + 1.0, float(p_ref[1])))
+    com_td = predicted_com_xy_m(com, cp, p_edge, OMEGA, time_left)
+    assert limited.landing_xy_m[0] == pytest.approx(com_td[0] + 0.15)
+    assert landing.position_xy_m[0] < limited.landing_xy_m[0] < free.landing_xy_m[0]
+
+
 def test_reach_clamp_never_crosses_the_legs_and_limits_the_step() -> None:
     params = StepAdjustmentParams()
     stance = Foothold("right", (0.5, -0.1), 0.0)
@@ -84,6 +151,8 @@ def test_reach_limits_are_checked() -> None:
         StepAdjustmentParams(min_step_width_m=0.5, max_step_width_m=0.4)
     with pytest.raises(InputError, match="dead_band_m"):
         StepAdjustmentParams(dead_band_m=-1.0)
+    with pytest.raises(InputError, match="max_reach_from_com_m"):
+        StepAdjustmentParams(max_reach_from_com_m=0.0)
 
 
 def test_replanned_swing_is_continuous_holds_clearance_and_lands_at_rest() -> None:

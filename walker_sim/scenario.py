@@ -105,6 +105,11 @@ class StepAdjustmentConfig(StrictModel):
     """Largest distance of the landing foot ahead of or behind the stance foot (its frame). With the
     hip 0.77 m high on 0.70 m legs a foot reaches about 0.2 m from under its hip: 0.45 m steps
     landed up to 0.3 s late; 0.35 m lost none of the push_recovery walks that 0.45 m kept."""
+    max_reach_from_com_m: Annotated[float, Field(gt=0.0, le=1.0, allow_inf_nan=False)] | None = 0.15
+    """Largest distance of the landing foot ahead of or behind the CoM that the LIPM predicts at
+    touchdown (along the stance foot; null: no such limit). Nominal steps land 0.125 m ahead of
+    the CoM with the knee near straight; a forward-adjusted foot sent 0.24 m ahead could not reach
+    the ground and landed 0.26 s late."""
     max_step_width_m: Annotated[float, Field(gt=0.0, le=1.0, allow_inf_nan=False)] = 0.45
     """Largest lateral distance between the stance foot and the landing foot."""
     min_step_width_m: Annotated[float, Field(gt=0.0, le=1.0, allow_inf_nan=False)] = 0.18

@@ -114,6 +114,7 @@ def step_adjustment_params(
         return None
     return StepAdjustmentParams(
         max_step_length_m=config.max_step_length_m,
+        max_reach_from_com_m=config.max_reach_from_com_m,
         max_step_width_m=config.max_step_width_m,
         min_step_width_m=config.min_step_width_m,
         min_swing_time_left_s=config.min_swing_time_left_s,

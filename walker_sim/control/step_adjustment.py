@@ -27,11 +27,17 @@ amount, so the walk still ends at rest (beside the last foot, now moved). Transl
 the planned CP of the current step by Δ / E: the re-planned reference passes through the CP that the
 support can reach, and the CP law keeps working on it. The landing point is clamped to the reach of
 the stance leg (``max_step_length_m`` along the stance foot, between ``min_step_width_m`` and
-``max_step_width_m`` to the swing foot's own side: the legs never cross), and frozen when less than
-``min_swing_time_left_s`` of swing is left or while the swing foot is loaded (lift-off, or an early
-touchdown). A ``dead_band_m`` on the landing offset keeps nominal
-walking unchanged; once a step is being adjusted, its target follows Δ whenever it moves by more
-than ``min_target_change_m``, at most every ``min_replan_interval_s``.
+``max_step_width_m`` to the swing foot's own side: the legs never cross) and to the reach of the
+swing leg: at most ``max_reach_from_com_m`` ahead of or behind the CoM that the LIPM predicts at
+touchdown with the ZMP held at p_s, c(T) = p_s + (c − p_s) cosh ωT + (ξ − c) sinh ωT. (Nominal
+steps touch down 0.125 m ahead of the CoM with the knee near straight, the hip being 0.67 m above
+the ankle on 0.70 m of leg; without this limit a foot sent 0.24 m ahead of a CoM that a push had
+not yet carried forward hung 1-2 cm above the ground and landed 0.26 s late, and CPT's forward
+threshold with stepping fell from 135 N to 85 N.) The limit shortens a move but never reverses it.
+The target is frozen when less than ``min_swing_time_left_s`` of swing is left or while the swing
+foot is loaded (lift-off, or an early touchdown). A ``dead_band_m`` on the landing offset keeps
+nominal walking unchanged; once a step is being adjusted, its target follows Δ whenever it moves
+by more than ``min_target_change_m``, at most every ``min_replan_interval_s``.
 
 The swing foot is re-planned from the state of its current reference trajectory (position,
 velocity and acceleration, horizontally and in height: no jump in the foot task) to the new
@@ -39,7 +45,9 @@ foothold, reaching it at rest ``swing_settle_s`` before the planned touchdown wi
 least at 60 % of the swing height until then; then it comes straight down and lands at the planned
 time. (Keeping the nominal height profile, whose last fifth of the swing is within a centimetre of
 the ground, made forward-adjusted feet strike the ground short of their target, 0.1 to 0.2 m
-before it, and 0.1 to 0.17 s early: a foot moving fast near the ground catches it.)
+before it, and 0.1 to 0.17 s early: a foot moving fast near the ground catches it. Settling
+0.1 s before touchdown instead of 0.05 s let a pushed robot wait longer for its foot: CPT's
+forward threshold with stepping was 85 N instead of 125 N with the stance-foot reach alone.)
 """
 
 from __future__ import annotations
@@ -70,6 +78,7 @@ class StepAdjustmentParams:
     """
 
     max_step_length_m: float = 0.35
+    max_reach_from_com_m: float | None = 0.15  # None: no limit relative to the CoM
     max_step_width_m: float = 0.45
     min_step_width_m: float = 0.18
     min_swing_time_left_s: float = 0.10
@@ -82,9 +91,17 @@ class StepAdjustmentParams:
     min_target_change_m: float = 0.005
     min_replan_interval_s: float = 0.01
     contact_force_n: float = 30.0  # a swing foot carrying more is on the ground: hold its target
-    swing_settle_s: float = 0.10  # a re-planned swing reaches its landing point this long early
+    swing_settle_s: float = 0.05  # a re-planned swing reaches its landing point this long early
+    landed_swing_settle_s: float = 0.10  # the same, for a swing re-planned to where a foot landed
 
     def __post_init__(self) -> None:
+        if self.max_reach_from_com_m is not None and not (
+            math.isfinite(self.max_reach_from_com_m) and self.max_reach_from_com_m > 0.0
+        ):
+            raise InputError(
+                f"StepAdjustmentParams.max_reach_from_com_m = {self.max_reach_from_com_m!r} is "
+                "invalid: expected a finite number > 0 or None"
+            )
         if self.landing_dead_band_m is not None and not (
             math.isfinite(self.landing_dead_band_m) and self.landing_dead_band_m >= 0.0
         ):
@@ -103,6 +120,7 @@ class StepAdjustmentParams:
             "min_replan_interval_s",
             "contact_force_n",
             "swing_settle_s",
+            "landed_swing_settle_s",
         ):
             value = getattr(self, name)
             if not (math.isfinite(value) and value >= 0.0):
@@ -115,6 +133,24 @@ class StepAdjustmentParams:
                 f"StepAdjustmentParams: min_step_width_m ({self.min_step_width_m}) must not exceed "
                 f"max_step_width_m ({self.max_step_width_m})"
             )
+
+
+def support_zmp_xy_m(
+    cp_xy_m: NDArray[np.float64],
+    cp_ref_xy_m: NDArray[np.float64],
+    zmp_ref_xy_m: NDArray[np.float64],
+    support: SupportPolygon,
+    omega_per_s: float,
+    time_left_s: float,
+) -> NDArray[np.float64]:
+    """p_s of the module docstring: the support's closest point to the CPS law's ZMP p* [m]."""
+    growth = math.exp(omega_per_s * time_left_s)
+    error = np.asarray(cp_xy_m, dtype=float) - np.asarray(cp_ref_xy_m, dtype=float)
+    p_ref = np.asarray(zmp_ref_xy_m, dtype=float)
+    if growth - 1.0 <= 1e-12:  # at touchdown: the law's ZMP is unbounded; hold the reference
+        return np.array(support.project_point(float(p_ref[0]), float(p_ref[1])))
+    capture = p_ref + growth / (growth - 1.0) * error
+    return np.array(support.project_point(float(capture[0]), float(capture[1])))
 
 
 def predicted_cp_offset_xy_m(
@@ -132,12 +168,50 @@ def predicted_cp_offset_xy_m(
     """
     growth = math.exp(omega_per_s * time_left_s)
     error = np.asarray(cp_xy_m, dtype=float) - np.asarray(cp_ref_xy_m, dtype=float)
-    p_ref = np.asarray(zmp_ref_xy_m, dtype=float)
     if growth - 1.0 <= 1e-12:  # at touchdown: nothing left to absorb with the ZMP
         return error
-    capture = p_ref + growth / (growth - 1.0) * error
-    p_support = np.array(support.project_point(float(capture[0]), float(capture[1])))
+    p_ref = np.asarray(zmp_ref_xy_m, dtype=float)
+    p_support = support_zmp_xy_m(
+        cp_xy_m, cp_ref_xy_m, zmp_ref_xy_m, support, omega_per_s, time_left_s
+    )
     return (1.0 - growth) * (p_support - p_ref) + growth * error
+
+
+def predicted_com_xy_m(
+    com_xy_m: NDArray[np.float64],
+    cp_xy_m: NDArray[np.float64],
+    zmp_xy_m: NDArray[np.float64],
+    omega_per_s: float,
+    time_left_s: float,
+) -> NDArray[np.float64]:
+    """The LIPM's CoM ``time_left_s`` from now with the ZMP held at ``zmp_xy_m`` [m]:
+    c(T) = p + (c − p) cosh ωT + (ξ − c) sinh ωT (ξ − c = ċ/ω)."""
+    c = np.asarray(com_xy_m, dtype=float)
+    p = np.asarray(zmp_xy_m, dtype=float)
+    wt = omega_per_s * time_left_s
+    return p + (c - p) * math.cosh(wt) + (np.asarray(cp_xy_m, dtype=float) - c) * math.sinh(wt)
+
+
+def clamp_to_com_reach(
+    target_xy_m: NDArray[np.float64],
+    current_xy_m: NDArray[np.float64],
+    com_at_touchdown_xy_m: NDArray[np.float64],
+    stance: Foothold,
+    reach_m: float,
+) -> NDArray[np.float64]:
+    """``target_xy_m`` moved along the stance foot (its x) to within ``reach_m`` ahead of or
+    behind the CoM predicted at touchdown (a leg reaches only so far from under its hip), but
+    never past the current landing point ``current_xy_m``: the limit shortens a move, it does not
+    turn it round."""
+    c, s = math.cos(stance.yaw_rad), math.sin(stance.yaw_rad)
+    cx, cy = float(com_at_touchdown_xy_m[0]), float(com_at_touchdown_xy_m[1])
+    along = c * (float(target_xy_m[0]) - cx) + s * (float(target_xy_m[1]) - cy)
+    now = c * (float(current_xy_m[0]) - cx) + s * (float(current_xy_m[1]) - cy)
+    clamped = min(max(along, min(-reach_m, now)), max(reach_m, now))
+    if clamped == along:
+        return np.asarray(target_xy_m, dtype=float)
+    shift = clamped - along
+    return np.array([float(target_xy_m[0]) + c * shift, float(target_xy_m[1]) + s * shift])
 
 
 def clamp_to_reach(
@@ -308,9 +382,11 @@ class StepAdjuster:
         swing_foot_xy_m: NDArray[np.float64],
         swing_foot_force_z_n: float,
         stance_foot_force_z_n: float = math.inf,
+        com_xy_m: NDArray[np.float64] | None = None,
     ) -> Adjustment | None:
         """The re-planned walk if step ``step_index`` (in single support at ``time_s``) must land
-        elsewhere, else None.
+        elsewhere, else None. ``com_xy_m``: the measured CoM, for the reach limit relative to the
+        CoM at touchdown (None: that limit is not applied).
 
         A swing foot loaded by the ground in the second half of its swing has landed early: the
         plan then moves to where it is (:meth:`touchdown`) and the step is no longer adjusted.
@@ -351,6 +427,14 @@ class StepAdjuster:
             self._active = True
         stance = plan.footholds[step_index]
         landing_side = plan.footholds[landing_index].side
+        if com_xy_m is not None and params.max_reach_from_com_m is not None:
+            p_support = support_zmp_xy_m(
+                cp_xy_m, cp_ref_xy_m, zmp_ref_xy_m, support, self.omega, time_left
+            )
+            com_td = predicted_com_xy_m(com_xy_m, cp_xy_m, p_support, self.omega, time_left)
+            desired = clamp_to_com_reach(
+                desired, current, com_td, stance, params.max_reach_from_com_m
+            )
         target = clamp_to_reach(desired, stance, landing_side, params)
         move = target - current
         if math.hypot(float(move[0]), float(move[1])) <= params.min_target_change_m:
@@ -413,7 +497,7 @@ class StepAdjuster:
                 swing,
                 time_s,
                 np.array([*landing.position_xy_m, landing.yaw_rad]),
-                self.params.swing_settle_s,
+                self.params.landed_swing_settle_s,
             )
         return self._record(
             "landed",

@@ -1,10 +1,10 @@
-"""Analyses: bisection of the largest survived push, lateral ZMP variation measure."""
+"""Analyses: scan and bisection of the largest survived push, lateral ZMP variation measure."""
 
 from __future__ import annotations
 
 import numpy as np
 
-from walker_sim.analysis.push_recovery import PushCase, _scenario_text, bisect_force
+from walker_sim.analysis.push_recovery import PushCase, _scenario_text, bisect_force, scan_force
 from walker_sim.analysis.robot_experiment import lateral_variation
 from walker_sim.logs.reader import Series
 from walker_sim.scenario import parse_scenario
@@ -24,6 +24,21 @@ def test_bisection_finds_the_threshold_to_the_resolution() -> None:
 
 def test_bisection_returns_the_bound_when_everything_survives() -> None:
     assert bisect_force(lambda f: True, 320.0, 5.0) == 320.0
+
+
+def test_scan_stops_at_the_first_fall_even_when_a_larger_push_survives() -> None:
+    # Not monotone, as on the full-body model: 115 N falls, 120 N survives, 125 N and up fall.
+    def survives(force: float) -> bool:
+        return force < 112.0 or 118.0 < force < 122.0
+
+    assert scan_force(survives, 40.0, 5.0, 320.0) == 110.0
+    assert bisect_force(survives, 320.0, 5.0) != 110.0  # what a bisection can report instead
+
+
+def test_scan_falls_back_to_bisection_below_its_start_and_stops_at_the_bound() -> None:
+    found = scan_force(lambda f: f <= 23.0, 40.0, 5.0, 320.0)
+    assert 23.0 - 5.0 < found <= 23.0
+    assert scan_force(lambda f: True, 40.0, 5.0, 100.0) == 100.0
 
 
 def test_push_case_scenario_is_valid_and_pushes_as_asked() -> None:

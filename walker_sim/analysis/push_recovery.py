@@ -1,15 +1,16 @@
 """Push-recovery thresholds: the largest push each law survives, full body and LIPM side by side.
 
 For a forward (+x) and a lateral (+y) push of `duration_s` at `phase` of step `step`'s single
-support, the largest force [N] that does not end in a fall is found by bisection to
-`resolution_n` for each law (in x, with eCPT in y as in the nominal walks) and ground, with the
+support, the threshold [N] is the largest force F such that every push on a `resolution_n` grid up
+to F is survived, for each law (in x, with eCPT in y as in the nominal walks) and ground, with the
 paper's fixed footholds ("ankle only") and with online step adjustment ("ankle and stepping",
 walker_sim.control.step_adjustment). The LIPM column uses the same robot figures (mass, CoM height,
 foot, gait) with the law on both axes and fixed footholds.
 
-Survival is "did not fall" (a walk that ends off its stop point survived). Bisection assumes that a
-law which survives a force survives every smaller one; `check_monotone` reruns a few forces below
-each threshold to test that assumption, and the table notes where it does not hold.
+Survival is "did not fall" (a walk that ends off its stop point survived). Survival is not monotone
+in the force on the full-body model (eCPS on rigid ground, ankle only: 115 N fell, 120 N walked),
+so the forces are scanned upward from `start_n` until the first fall (`scan_force`), not bisected:
+a bisection can report a force above one that falls.
 """
 
 from __future__ import annotations
@@ -91,9 +92,24 @@ def bisect_force(survives: Callable[[float], bool], hi_n: float, resolution_n: f
     return lo
 
 
-def _walker_threshold(args: tuple[str, PushCase, float, float]) -> float:
-    base_text, case, hi_n, resolution_n = args
-    return bisect_force(lambda f: walker_survives(base_text, case, f), hi_n, resolution_n)
+def scan_force(
+    survives: Callable[[float], bool], start_n: float, step_n: float, hi_n: float
+) -> float:
+    """Largest force F on the grid start_n, start_n + step_n, ... (<= hi_n) such that every grid
+    force up to F survives; below `start_n` (when it falls) the bisection's answer to `step_n`."""
+    if not survives(start_n):
+        return bisect_force(survives, start_n, step_n)
+    force = start_n
+    while force + step_n <= hi_n + 1e-9:
+        if not survives(force + step_n):
+            return force
+        force += step_n
+    return force
+
+
+def _walker_threshold(args: tuple[str, PushCase, float, float, float]) -> float:
+    base_text, case, start_n, hi_n, resolution_n = args
+    return scan_force(lambda f: walker_survives(base_text, case, f), start_n, resolution_n, hi_n)
 
 
 def walker_thresholds(
@@ -102,8 +118,9 @@ def walker_thresholds(
     hi_n: float = 320.0,
     resolution_n: float = 5.0,
     workers: int = 2,
+    start_n: float = 40.0,
 ) -> list[float]:
-    jobs = [(base_text, case, hi_n, resolution_n) for case in cases]
+    jobs = [(base_text, case, start_n, hi_n, resolution_n) for case in cases]
     if workers <= 1:
         return [_walker_threshold(job) for job in jobs]
     with ProcessPoolExecutor(max_workers=workers) as pool:
@@ -140,8 +157,10 @@ def lipm_thresholds(
             [LipmPush(np.outer(forces, [dx, dy]), case.duration_s, start)],
             plan=plan,
         )
-        survived = forces[~result.fell]
-        out.append(float(survived.max()) if survived.size else 0.0)
+        # As for the Walker: the largest force below the first fall.
+        falls = np.flatnonzero(result.fell)
+        first = int(falls[0]) if falls.size else forces.size
+        out.append(float(forces[first - 1]) if first > 0 else 0.0)
     return out
 
 

@@ -122,7 +122,7 @@ def test_a_forward_push_steps_no_further_than_the_com_reaches() -> None:
     args = (3.6, plan, 2, cp, cp_ref, p_ref, support, swing, np.array([0.3, 0.1]), 0.0, 400.0)
     free = StepAdjuster(StepAdjustmentParams(max_reach_from_com_m=None), OMEGA).update(*args)
     com = p_ref + np.array([-0.1, 0.0])  # the CoM still well behind the stance foot
-    limited = StepAdjuster(StepAdjustmentParams(), OMEGA).update(*args, com_xy_m=com)
+    limited = StepAdjuster(StepAdjustmentParams(), OMEGA).update(*args, com_m=com)
     assert free is not None and limited is not None
     time_left = swing.end_time_s - 3.6
     p_edge = np.array(support.project_point(float(p_ref[0]) + 1.0, float(p_ref[1])))

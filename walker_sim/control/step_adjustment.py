@@ -135,22 +135,28 @@ class StepAdjustmentParams:
             )
 
 
-def support_zmp_xy_m(
+def support_zmp_and_offset_xy_m(
     cp_xy_m: NDArray[np.float64],
     cp_ref_xy_m: NDArray[np.float64],
     zmp_ref_xy_m: NDArray[np.float64],
     support: SupportPolygon,
     omega_per_s: float,
     time_left_s: float,
-) -> NDArray[np.float64]:
-    """p_s of the module docstring: the support's closest point to the CPS law's ZMP p* [m]."""
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """(p_s, Δ) of the module docstring [m]: the support's closest point to the CPS law's ZMP p*,
+    and the predicted minus the planned CP at the end of the step with the ZMP held there.
+
+    ``cp_ref_xy_m`` and ``zmp_ref_xy_m`` are the planned CP and the (constant, single-support)
+    reference ZMP now; ``support`` is where the ZMP can be.
+    """
     growth = math.exp(omega_per_s * time_left_s)
     error = np.asarray(cp_xy_m, dtype=float) - np.asarray(cp_ref_xy_m, dtype=float)
     p_ref = np.asarray(zmp_ref_xy_m, dtype=float)
-    if growth - 1.0 <= 1e-12:  # at touchdown: the law's ZMP is unbounded; hold the reference
-        return np.array(support.project_point(float(p_ref[0]), float(p_ref[1])))
+    if growth - 1.0 <= 1e-12:  # at touchdown: nothing left to absorb with the ZMP
+        return np.array(support.project_point(float(p_ref[0]), float(p_ref[1]))), error
     capture = p_ref + growth / (growth - 1.0) * error
-    return np.array(support.project_point(float(capture[0]), float(capture[1])))
+    p_support = np.array(support.project_point(float(capture[0]), float(capture[1])))
+    return p_support, (1.0 - growth) * (p_support - p_ref) + growth * error
 
 
 def predicted_cp_offset_xy_m(
@@ -161,20 +167,10 @@ def predicted_cp_offset_xy_m(
     omega_per_s: float,
     time_left_s: float,
 ) -> NDArray[np.float64]:
-    """Δ of the module docstring: predicted minus planned CP at the end of the step [m].
-
-    ``cp_ref_xy_m`` and ``zmp_ref_xy_m`` are the planned CP and the (constant, single-support)
-    reference ZMP now; ``support`` is where the ZMP can be.
-    """
-    growth = math.exp(omega_per_s * time_left_s)
-    error = np.asarray(cp_xy_m, dtype=float) - np.asarray(cp_ref_xy_m, dtype=float)
-    if growth - 1.0 <= 1e-12:  # at touchdown: nothing left to absorb with the ZMP
-        return error
-    p_ref = np.asarray(zmp_ref_xy_m, dtype=float)
-    p_support = support_zmp_xy_m(
+    """Δ of :func:`support_zmp_and_offset_xy_m`."""
+    return support_zmp_and_offset_xy_m(
         cp_xy_m, cp_ref_xy_m, zmp_ref_xy_m, support, omega_per_s, time_left_s
-    )
-    return (1.0 - growth) * (p_support - p_ref) + growth * error
+    )[1]
 
 
 def predicted_com_xy_m(
@@ -382,11 +378,11 @@ class StepAdjuster:
         swing_foot_xy_m: NDArray[np.float64],
         swing_foot_force_z_n: float,
         stance_foot_force_z_n: float = math.inf,
-        com_xy_m: NDArray[np.float64] | None = None,
+        com_m: NDArray[np.float64] | None = None,
     ) -> Adjustment | None:
         """The re-planned walk if step ``step_index`` (in single support at ``time_s``) must land
-        elsewhere, else None. ``com_xy_m``: the measured CoM, for the reach limit relative to the
-        CoM at touchdown (None: that limit is not applied).
+        elsewhere, else None. ``com_m``: the measured CoM (x, y used), for the reach limit
+        relative to the CoM at touchdown (None: that limit is not applied).
 
         A swing foot loaded by the ground in the second half of its swing has landed early: the
         plan then moves to where it is (:meth:`touchdown`) and the step is no longer adjusted.
@@ -416,7 +412,7 @@ class StepAdjuster:
             return None
         if time_s - self._last_replan_s < params.min_replan_interval_s - 1e-12:
             return None
-        delta = predicted_cp_offset_xy_m(
+        p_support, delta = support_zmp_and_offset_xy_m(
             cp_xy_m, cp_ref_xy_m, zmp_ref_xy_m, support, self.omega, time_left
         )
         desired = current + delta
@@ -427,11 +423,8 @@ class StepAdjuster:
             self._active = True
         stance = plan.footholds[step_index]
         landing_side = plan.footholds[landing_index].side
-        if com_xy_m is not None and params.max_reach_from_com_m is not None:
-            p_support = support_zmp_xy_m(
-                cp_xy_m, cp_ref_xy_m, zmp_ref_xy_m, support, self.omega, time_left
-            )
-            com_td = predicted_com_xy_m(com_xy_m, cp_xy_m, p_support, self.omega, time_left)
+        if com_m is not None and params.max_reach_from_com_m is not None:
+            com_td = predicted_com_xy_m(com_m[0:2], cp_xy_m, p_support, self.omega, time_left)
             desired = clamp_to_com_reach(
                 desired, current, com_td, stance, params.max_reach_from_com_m
             )

@@ -311,7 +311,7 @@ class WalkingController:
                 est.sole_position_m[sample.swing_foot],
                 float(est.foot_force_z_n[sample.swing_foot]),
                 float(est.foot_force_z_n[1 - sample.swing_foot]),
-                com_xy_m=est.com_m[0:2],
+                com_m=est.com_m,
             )
         if adjustment is None:
             return False

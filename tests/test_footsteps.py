@@ -94,6 +94,54 @@ def test_replanning_from_modified_footholds_is_pure() -> None:
     assert again.step_segment(3).cp_end_xy_m == base.step_segment(3).cp_end_xy_m
 
 
+def test_uniform_step_periods_give_the_uniform_plan_to_the_bit() -> None:
+    gait = GaitParams(step_period_s=1.2, double_support_s=0.36, steps=6)
+    footholds = default_footholds(gait)
+    base = plan_from_footholds(gait, footholds, OMEGA)
+    same = plan_from_footholds(gait, footholds, OMEGA, [1.2] * 6)
+    for a, b in zip(base.segments, same.segments, strict=True):
+        assert (a.start_time_s, a.duration_s, a.cp_start_xy_m, a.cp_end_xy_m, a.law_period_s) == (
+            b.start_time_s,
+            b.duration_s,
+            b.cp_start_xy_m,
+            b.cp_end_xy_m,
+            b.law_period_s,
+        )
+
+
+def test_a_shortened_step_moves_the_rest_of_the_walk_earlier() -> None:
+    gait = GaitParams(step_period_s=1.2, double_support_s=0.36, steps=6)
+    footholds = default_footholds(gait)
+    base = plan_from_footholds(gait, footholds, OMEGA)
+    periods = [1.2, 1.2, 0.95, 1.2, 1.2, 1.2]  # step 3 lands 0.25 s early
+    plan = plan_from_footholds(gait, footholds, OMEGA, periods)
+    assert plan.step_periods_s == tuple(periods)
+    for i in (1, 2, 3):  # steps up to the shortened one start when they did
+        assert plan.step_segment(i).start_time_s == base.step_segment(i).start_time_s
+    assert plan.step_segment(3).duration_s == 0.95
+    assert plan.step_segment(3).law_period_s == 0.95  # CPS's time left runs to the new touchdown
+    for i in (4, 5, 6):
+        assert plan.step_segment(i).start_time_s == pytest.approx(
+            base.step_segment(i).start_time_s - 0.25, abs=1e-12
+        )
+    assert plan.segments[-1].start_time_s == pytest.approx(base.segments[-1].start_time_s - 0.25)
+    # The end-of-step CP of a step depends on the later steps only, not on its own duration.
+    assert plan.step_segment(3).cp_end_xy_m == pytest.approx(base.step_segment(3).cp_end_xy_m)
+    assert plan.step_segment(3).cp_start_xy_m != pytest.approx(base.step_segment(3).cp_start_xy_m)
+    segs = plan.segments
+    for a, b in zip(segs[:-1], segs[1:], strict=True):
+        assert a.end_time_s == pytest.approx(b.start_time_s, abs=1e-12)
+        end = [cp_after(a.cp_start_xy_m[i], a.zmp_ref_xy_m[i], OMEGA, a.duration_s) for i in (0, 1)]
+        assert end == pytest.approx(list(b.cp_start_xy_m), abs=1e-12)
+
+
+@pytest.mark.parametrize("periods", [[1.2] * 5, [1.2, 1.2, 0.3, 1.2, 1.2, 1.2], [math.nan] * 6])
+def test_step_periods_are_checked(periods: list[float]) -> None:
+    gait = GaitParams(step_period_s=1.2, double_support_s=0.36, steps=6)
+    with pytest.raises(InputError, match="step_periods_s"):
+        plan_from_footholds(gait, default_footholds(gait), OMEGA, periods)
+
+
 def test_yaw_and_origin_move_the_walk() -> None:
     plan = plan_footsteps(GaitParams(origin_xy_m=(1.0, 2.0), yaw_rad=math.pi / 2))
     assert plan.final_rest_xy_m == pytest.approx((1.0, 3.5))

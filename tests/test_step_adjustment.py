@@ -4,6 +4,7 @@ seeded push directions, and stepping off (or never triggered) leaving the walk b
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -120,15 +121,102 @@ def test_a_forward_push_steps_no_further_than_the_com_reaches() -> None:
     cp_ref = p_ref + np.array([0.05, 0.0])
     cp = cp_ref + np.array([0.15, 0.0])  # a hard forward push
     args = (3.6, plan, 2, cp, cp_ref, p_ref, support, swing, np.array([0.3, 0.1]), 0.0, 400.0)
-    free = StepAdjuster(StepAdjustmentParams(max_reach_from_com_m=None), OMEGA).update(*args)
+    fixed_timing = StepAdjustmentParams(adapt_timing=False)
+    free = StepAdjuster(replace(fixed_timing, max_reach_from_com_m=None), OMEGA).update(*args)
     com = p_ref + np.array([-0.1, 0.0])  # the CoM still well behind the stance foot
-    limited = StepAdjuster(StepAdjustmentParams(), OMEGA).update(*args, com_m=com)
+    limited = StepAdjuster(fixed_timing, OMEGA).update(*args, com_m=com)
     assert free is not None and limited is not None
     time_left = swing.end_time_s - 3.6
     p_edge = np.array(support.project_point(float(p_ref[0]) + 1.0, float(p_ref[1])))
     com_td = predicted_com_xy_m(com, cp, p_edge, OMEGA, time_left)
     assert limited.landing_xy_m[0] == pytest.approx(com_td[0] + 0.15)
     assert landing.position_xy_m[0] < limited.landing_xy_m[0] < free.landing_xy_m[0]
+
+
+def _retiming_case() -> tuple:
+    from walker_sim.core.footsteps import GaitParams, plan_footsteps
+
+    gait = GaitParams(
+        steps=4,
+        step_length_m=0.25,
+        step_period_s=1.2,
+        double_support_s=0.36,
+        initial_double_support_s=1.2,
+    )
+    plan = plan_footsteps(gait, OMEGA)
+    segment = plan.step_segment(2)
+    stance, landing, previous = plan.footholds[2], plan.footholds[3], plan.footholds[1]
+    support = SupportPolygon.from_vertices(
+        foot_rectangle_xy_m(stance.position_xy_m, 0.1675, 0.11, stance.yaw_rad)
+    )
+    swing = SwingTrajectory.plan(
+        segment.start_time_s + 0.36,
+        0.84,
+        np.array([*previous.position_xy_m, 0.0]),
+        np.array([*landing.position_xy_m, 0.0]),
+        0.05,
+    )
+    t = 3.25  # 0.35 s before the planned touchdown
+    p_ref = np.array(stance.position_xy_m)
+    cp_ref = np.array(segment.cp_ref_xy_m(t - segment.start_time_s, OMEGA))
+    cp = cp_ref + np.array([0.12, 0.0])  # a hard forward push
+    foot = np.array(swing.horizontal(t)[0][0:2])
+    args = (t, plan, 2, cp, cp_ref, p_ref, support, swing, foot, 0.0, 400.0)
+    return args, support, swing, landing, stance
+
+
+def _left_for_next_step(adjustment: object, args: tuple, support: SupportPolygon) -> float:
+    """|Δ| on the re-planned walk: the CP error the support cannot absorb by its touchdown."""
+    t, cp, p_ref = args[0], args[3], args[5]
+    step = adjustment.plan.step_segment(2)  # type: ignore[attr-defined]
+    left = predicted_cp_offset_xy_m(
+        cp,
+        np.array(step.cp_ref_xy_m(t - step.start_time_s, OMEGA)),
+        p_ref,
+        support,
+        OMEGA,
+        step.end_time_s - t,
+    )
+    return float(np.hypot(*left))
+
+
+@pytest.mark.parametrize("speed_m_s", [1.0, 3.0])
+def test_a_push_beyond_reach_lands_earlier_and_leaves_less_to_the_next_step(
+    speed_m_s: float,
+) -> None:
+    args, support, swing, landing, stance = _retiming_case()
+    com = np.array(stance.position_xy_m) + np.array([0.05, 0.0])
+    fixed = StepAdjuster(StepAdjustmentParams(adapt_timing=False), OMEGA).update(*args, com_m=com)
+    params = StepAdjustmentParams(max_swing_speed_m_s=speed_m_s)
+    retimed = StepAdjuster(params, OMEGA).update(*args, com_m=com)
+    assert fixed is not None and retimed is not None
+    assert fixed.earlier_s == 0.0 and fixed.plan.step_periods_s is None
+    t = args[0]
+    # Fixed timing: the reach limits leave part of the CP error for the next step.
+    assert _left_for_next_step(fixed, args, support) > params.retime_residual_m
+    # Retimed: earlier on the 10 ms grid, within the time and swing-speed limits.
+    earlier = retimed.earlier_s
+    assert earlier > 0.0 and round(earlier / 0.01) == pytest.approx(earlier / 0.01, abs=1e-9)
+    time_left = swing.end_time_s - earlier - t
+    assert time_left >= params.min_retimed_time_left_s - 1e-9
+    assert retimed.time_left_s == pytest.approx(time_left)
+    target = np.array(retimed.landing_xy_m)
+    assert np.hypot(*(target - args[8])) <= speed_m_s * time_left + 1e-9
+    assert np.allclose(clamp_to_reach(target, stance, landing.side, params), target)
+    new_step = retimed.plan.step_segment(2)
+    assert new_step.end_time_s == pytest.approx(swing.end_time_s - earlier, abs=1e-12)
+    assert retimed.plan.step_segment(3).start_time_s == pytest.approx(new_step.end_time_s)
+    assert retimed.swing is not None
+    assert retimed.swing.end_time_s == pytest.approx(new_step.end_time_s, abs=1e-12)
+    position, _ = retimed.swing.horizontal(t)  # no jump in the foot reference
+    assert np.allclose(position[0:2], args[8], atol=1e-12)
+    assert np.allclose(retimed.swing.horizontal(retimed.swing.end_time_s)[0][0:2], target)
+    left = _left_for_next_step(retimed, args, support)
+    assert left < _left_for_next_step(fixed, args, support) - 0.05
+    if speed_m_s > 2.0:  # a fast enough foot: the support absorbs all but the tolerance
+        assert left <= params.retime_residual_m + 1e-9
+    else:  # the swing speed binds before that
+        assert left > params.retime_residual_m
 
 
 def test_reach_clamp_never_crosses_the_legs_and_limits_the_step() -> None:

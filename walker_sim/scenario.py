@@ -121,6 +121,13 @@ class StepAdjustmentConfig(StrictModel):
     the CP error by e^(omega t_left), which turns estimator noise into decimetres early on."""
     dead_band_m: Annotated[float, Field(ge=0.0, le=0.5, allow_inf_nan=False)] = 0.04
     """A predicted landing offset up to this size leaves the step where it was planned."""
+    adapt_timing: bool = True
+    """Also land earlier than planned when the reach limits leave the landing point more than
+    2 cm short of where the CP asks for it (step timing adaptation; false: the plan's timing)."""
+    min_retimed_time_left_s: Annotated[float, Field(ge=0.0, le=5.0, allow_inf_nan=False)] = 0.20
+    """An earlier touchdown is never less than this far ahead."""
+    max_swing_speed_m_s: Annotated[float, Field(gt=0.0, le=10.0, allow_inf_nan=False)] = 1.0
+    """Nor so early that the swing foot must average more than this to its landing point."""
 
     @model_validator(mode="after")
     def _widths_ordered(self) -> StepAdjustmentConfig:

@@ -1,5 +1,5 @@
 description: >-
-  Push of 158 N (0.35 x body weight) for 0.1 s at 50 % of the swing of step 3 in a horizontal direction drawn from seed 7, lawn ground, eCPT on both axes, with online step adjustment. Measured here: it falls even with stepping.
+  Push of 158 N (0.35 x body weight) for 0.1 s at 50 % of the swing of step 3 in a horizontal direction drawn from seed 7, lawn ground, eCPT on both axes, with online step adjustment. Measured here: it walks on; with fixed footholds it falls.
 model: walker
 seed: 7
 gait:
@@ -23,4 +23,4 @@ pushes:
     body: pelvis
     random_direction: true
 expect:
-  fall: true
+  fall: false

@@ -122,6 +122,9 @@ def step_adjustment_params(
         dead_band_m=config.dead_band_m,
         landing_dead_band_m=touchdown_replan_m,
         predict=config.enabled,
+        adapt_timing=config.adapt_timing,
+        min_retimed_time_left_s=config.min_retimed_time_left_s,
+        max_swing_speed_m_s=config.max_swing_speed_m_s,
     )
 
 
@@ -532,7 +535,12 @@ class WalkerRun:
                 "step_adjusted",
                 f"step {adjustment.step_index} lands at ({x:.3f}, {y:.3f}) m (the predicted CP), "
                 f"{dx:+.3f}, {dy:+.3f} m from its plan, "
-                f"{adjustment.time_left_s:.3f} s before touchdown",
+                f"{adjustment.time_left_s:.3f} s before touchdown"
+                + (
+                    f", {adjustment.earlier_s:.2f} s earlier than planned"
+                    if adjustment.earlier_s > 0.0
+                    else ""
+                ),
                 step=adjustment.step_index,
                 landing_xy_m=[x, y],
                 offset_xy_m=[dx, dy],

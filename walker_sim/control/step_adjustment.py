@@ -39,6 +39,17 @@ foot is loaded (lift-off, or an early touchdown). A ``dead_band_m`` on the landi
 nominal walking unchanged; once a step is being adjusted, its target follows Δ whenever it moves
 by more than ``min_target_change_m``, at most every ``min_replan_interval_s``.
 
+When the reach limits leave more than ``retime_residual_m`` of Δ unabsorbed, the step also lands
+earlier (step timing adaptation, ``adapt_timing``; Khadiv et al. 2016, "Step timing adjustment: a
+step toward generating robust gaits"; Griffin et al. 2017, "Walking stabilization using step
+timing and location adjustment on the humanoid robot, Atlas"). The end-of-step CP ξ_end does not
+depend on the step's own duration, so with touchdown T from now the planned CP is
+ξ_ref(T) = p_ref + e^{−ωT}(ξ_end − p_ref) and Δ(T) follows as above; T is searched backwards on a
+``retime_resolution_s`` grid for the latest touchdown whose reachable landing leaves at most
+``retime_residual_m`` (else the one that leaves least), no sooner than
+``min_retimed_time_left_s`` and no faster than ``max_swing_speed_m_s`` on average for the foot.
+The plan's step shrinks by the time gained; later steps keep their durations.
+
 The swing foot is re-planned from the state of its current reference trajectory (position,
 velocity and acceleration, horizontally and in height: no jump in the foot task) to the new
 foothold, reaching it at rest ``swing_settle_s`` before the planned touchdown with the sole held at
@@ -93,6 +104,11 @@ class StepAdjustmentParams:
     contact_force_n: float = 30.0  # a swing foot carrying more is on the ground: hold its target
     swing_settle_s: float = 0.05  # a re-planned swing reaches its landing point this long early
     landed_swing_settle_s: float = 0.10  # the same, for a swing re-planned to where a foot landed
+    adapt_timing: bool = True  # also land earlier when the reach limits leave the CP unabsorbed
+    min_retimed_time_left_s: float = 0.20  # an earlier touchdown leaves at least this much swing
+    max_swing_speed_m_s: float = 1.0  # ... and at most this mean speed to the landing point
+    retime_resolution_s: float = 0.01  # touchdown moves earlier in steps of this
+    retime_residual_m: float = 0.02  # landing error left by the reach limits that retimes a step
 
     def __post_init__(self) -> None:
         if self.max_reach_from_com_m is not None and not (
@@ -121,12 +137,21 @@ class StepAdjustmentParams:
             "contact_force_n",
             "swing_settle_s",
             "landed_swing_settle_s",
+            "min_retimed_time_left_s",
+            "retime_residual_m",
         ):
             value = getattr(self, name)
             if not (math.isfinite(value) and value >= 0.0):
                 raise InputError(
                     f"StepAdjustmentParams.{name} = {value!r} is invalid: expected a finite "
                     "number >= 0"
+                )
+        for name in ("max_swing_speed_m_s", "retime_resolution_s"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value > 0.0):
+                raise InputError(
+                    f"StepAdjustmentParams.{name} = {value!r} is invalid: expected a finite "
+                    "number > 0"
                 )
         if self.min_step_width_m > self.max_step_width_m:
             raise InputError(
@@ -290,13 +315,15 @@ def replanned_swing(
     end_xy_yaw: NDArray[np.float64],
     settle_s: float,
     clearance_m: float | None = None,
+    end_time_s: float | None = None,
 ) -> AdjustedSwing:
     """The swing from the state of ``swing`` at ``time_s`` (position, velocity, acceleration) to
-    ``end_xy_yaw``, at rest there ``settle_s`` before the same touchdown time (at most half the
+    ``end_xy_yaw``, at rest there ``settle_s`` before the touchdown time (at most half the
     time left); the sole rises to (or keeps) ``clearance_m`` (default: 60 % of the swing
-    height) until then, and comes down to land at rest at the planned touchdown time."""
+    height) until then, and comes down to land at rest at touchdown. Touchdown: ``end_time_s``
+    (an earlier one, step timing adaptation), by default the planned one of ``swing``."""
     position, velocity = swing.horizontal(time_s)
-    time_left = swing.end_time_s - time_s
+    time_left = (swing.end_time_s if end_time_s is None else end_time_s) - time_s
     arrival = max(time_left - settle_s, 0.5 * time_left)
     coefficients = quintic_coefficients(
         position,
@@ -349,6 +376,7 @@ class Adjustment:
     offset_from_original_xy_m: XY  # landing point minus where it was planned before this step
     time_left_s: float
     moved_xy_m: XY = (0.0, 0.0)  # how far this re-plan moved the footholds
+    earlier_s: float = 0.0  # how much earlier than planned before this re-plan the foot lands
 
 
 class StepAdjuster:
@@ -363,6 +391,7 @@ class StepAdjuster:
         self._last_replan_s = -math.inf
         self._moved: set[int] = set()  # footholds moved by a prediction
         self._landed: set[int] = set()  # footholds whose touchdown has been checked
+        self._earlier_s = 0.0  # how much earlier than planned the current step lands
         self.adjustments: list[Adjustment] = []  # every re-plan, in order (for logs and tests)
 
     def update(
@@ -394,6 +423,7 @@ class StepAdjuster:
             self._step = step_index
             self._active = False
             self._original_landing = current.copy()
+            self._earlier_s = 0.0
         time_left = swing.end_time_s - time_s
         loaded = swing_foot_force_z_n > params.contact_force_n
         if loaded and time_left < 0.5 * swing.duration_s:
@@ -423,34 +453,133 @@ class StepAdjuster:
             self._active = True
         stance = plan.footholds[step_index]
         landing_side = plan.footholds[landing_index].side
-        if com_m is not None and params.max_reach_from_com_m is not None:
-            com_td = predicted_com_xy_m(com_m[0:2], cp_xy_m, p_support, self.omega, time_left)
-            desired = clamp_to_com_reach(
-                desired, current, com_td, stance, params.max_reach_from_com_m
-            )
-        target = clamp_to_reach(desired, stance, landing_side, params)
+        target = self._reachable(
+            desired, current, com_m, cp_xy_m, p_support, stance, landing_side, time_left
+        )
+        earlier = 0.0
+        if params.adapt_timing:
+            left_over = float(np.hypot(*(desired - target)))
+            if left_over > params.retime_residual_m:
+                earlier, target = self._earlier_touchdown(
+                    plan,
+                    step_index,
+                    current,
+                    cp_xy_m,
+                    zmp_ref_xy_m,
+                    support,
+                    swing,
+                    time_s,
+                    com_m,
+                    target,
+                    left_over,
+                )
         move = target - current
-        if math.hypot(float(move[0]), float(move[1])) <= params.min_target_change_m:
+        if earlier == 0.0 and math.hypot(float(move[0]), float(move[1])) <= (
+            params.min_target_change_m
+        ):
             return None
         footholds = translated_footholds(plan.footholds, landing_index, move)
         landing = footholds[landing_index]
+        periods = plan.step_periods_s
+        if earlier > 0.0:
+            new_periods = list(periods or [plan.gait.step_period_s] * plan.gait.steps)
+            new_periods[step_index - 1] -= earlier
+            periods = tuple(new_periods)
         self._last_replan_s = time_s
         self._moved.add(landing_index)
+        self._earlier_s += earlier
         return self._record(
             "predicted",
             time_s,
             step_index,
-            plan_from_footholds(plan.gait, footholds, plan.omega_per_s),
+            plan_from_footholds(plan.gait, footholds, plan.omega_per_s, periods),
             replanned_swing(
                 swing,
                 time_s,
                 np.array([*landing.position_xy_m, landing.yaw_rad]),
                 self.params.swing_settle_s,
+                end_time_s=swing.end_time_s - earlier if earlier > 0.0 else None,
             ),
             target,
-            time_left,
+            time_left - earlier,
             move,
         )
+
+    def _reachable(
+        self,
+        desired: NDArray[np.float64],
+        current: NDArray[np.float64],
+        com_m: NDArray[np.float64] | None,
+        cp_xy_m: NDArray[np.float64],
+        p_support: NDArray[np.float64],
+        stance: Foothold,
+        landing_side: str,
+        time_left_s: float,
+    ) -> NDArray[np.float64]:
+        """``desired`` clamped to the swing leg's reach from the CoM at touchdown (when ``com_m``
+        is given and the limit set) and to the stance leg's reach."""
+        params = self.params
+        if com_m is not None and params.max_reach_from_com_m is not None:
+            com_td = predicted_com_xy_m(com_m[0:2], cp_xy_m, p_support, self.omega, time_left_s)
+            desired = clamp_to_com_reach(
+                desired, current, com_td, stance, params.max_reach_from_com_m
+            )
+        return clamp_to_reach(desired, stance, landing_side, params)
+
+    def _earlier_touchdown(
+        self,
+        plan: FootstepPlan,
+        step_index: int,
+        current: NDArray[np.float64],
+        cp_xy_m: NDArray[np.float64],
+        zmp_ref_xy_m: NDArray[np.float64],
+        support: SupportPolygon,
+        swing: SwingTrajectory,
+        time_s: float,
+        com_m: NDArray[np.float64] | None,
+        target: NDArray[np.float64],
+        left_over_m: float,
+    ) -> tuple[float, NDArray[np.float64]]:
+        """(how much earlier to land [s], where): the latest touchdown, on a grid of
+        ``retime_resolution_s`` back from the planned one, at which the reach limits leave at most
+        ``retime_residual_m`` of the landing point the CP asks for; if none does, the one that
+        leaves the least. No earlier than ``min_retimed_time_left_s`` from now, nor so early that
+        the foot would have to move faster than ``max_swing_speed_m_s`` on average.
+
+        The step's planned end-of-step CP ξ_end does not depend on its own duration (the backward
+        recursion runs from the later steps), so with touchdown T from now the planned CP now is
+        ξ_ref = p_ref + e^{−ωT}(ξ_end − p_ref), and Δ, p_s and the limits follow as for the
+        planned touchdown (:func:`support_zmp_and_offset_xy_m`)."""
+        params = self.params
+        time_left = swing.end_time_s - time_s
+        xi_end = np.asarray(plan.segments[step_index].cp_end_xy_m, dtype=float)
+        p_ref = np.asarray(zmp_ref_xy_m, dtype=float)
+        stance = plan.footholds[step_index]
+        side = plan.footholds[step_index + 1].side
+        foot_now = swing.horizontal(time_s)[0][0:2]
+        best = (left_over_m, 0.0, target)
+        k = 1
+        while True:
+            earlier = k * params.retime_resolution_s
+            t_new = time_left - earlier
+            if t_new < params.min_retimed_time_left_s - 1e-9:
+                break
+            xi_ref = p_ref + math.exp(-self.omega * t_new) * (xi_end - p_ref)
+            p_s, delta = support_zmp_and_offset_xy_m(
+                cp_xy_m, xi_ref, p_ref, support, self.omega, t_new
+            )
+            desired = current + delta
+            reach = self._reachable(desired, current, com_m, cp_xy_m, p_s, stance, side, t_new)
+            travel = reach - foot_now
+            if math.hypot(float(travel[0]), float(travel[1])) > params.max_swing_speed_m_s * t_new:
+                break
+            left_over = float(np.hypot(*(desired - reach)))
+            if left_over < best[0] - 1e-9:
+                best = (left_over, earlier, reach)
+            if left_over <= params.retime_residual_m:
+                break
+            k += 1
+        return best[1], best[2]
 
     def touchdown(
         self,
@@ -496,7 +625,7 @@ class StepAdjuster:
             "landed",
             time_s,
             foothold_index - 1,
-            plan_from_footholds(plan.gait, footholds, plan.omega_per_s),
+            plan_from_footholds(plan.gait, footholds, plan.omega_per_s, plan.step_periods_s),
             new_swing,
             np.asarray(landing.position_xy_m),
             time_left,
@@ -529,6 +658,7 @@ class StepAdjuster:
             offset_from_original_xy_m=(float(moved[0]), float(moved[1])),
             time_left_s=time_left_s,
             moved_xy_m=(float(moved_xy_m[0]), float(moved_xy_m[1])),
+            earlier_s=self._earlier_s if step_index == self._step else 0.0,
         )
         self.adjustments.append(adjustment)
         return adjustment

@@ -321,7 +321,8 @@ class WalkingController:
         return True
 
     def apply_plan(self, adjustment: Adjustment) -> None:
-        """Walk on a re-planned footstep plan of the same timing from now on."""
+        """Walk on a re-planned footstep plan from now on (moved footholds; with step timing
+        adaptation, the current step shortened and the later ones earlier)."""
         plan = adjustment.plan
         self.plan = plan
         swings = {} if adjustment.swing is None else {adjustment.step_index: adjustment.swing}

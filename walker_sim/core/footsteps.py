@@ -156,6 +156,7 @@ class FootstepPlan:
     segments: tuple[Segment, ...]
     final_rest_xy_m: XY
     _starts: tuple[float, ...] = field(repr=False)
+    step_periods_s: tuple[float, ...] | None = None  # None: every step lasts gait.step_period_s
 
     @property
     def duration_s(self) -> float:
@@ -223,16 +224,40 @@ def _mid(a: XY, b: XY) -> XY:
 
 
 def plan_from_footholds(
-    gait: GaitParams, footholds: Sequence[Foothold], omega_per_s: float
+    gait: GaitParams,
+    footholds: Sequence[Foothold],
+    omega_per_s: float,
+    step_periods_s: Sequence[float] | None = None,
 ) -> FootstepPlan:
     """Segment timing, reference ZMP, CP reference and support polygons for ``footholds``.
 
     ``footholds`` follows the indexing of the module docstring and must hold ``gait.steps + 2``
-    entries. Pure: no state, cheap enough to call at every replanning.
+    entries. ``step_periods_s``: the duration of each step (``gait.steps`` entries, each longer
+    than ``gait.double_support_s``; online step timing adaptation shortens some); None: every step
+    lasts ``gait.step_period_s``, with the segment times of the uniform plan to the last bit.
+    Pure: no state, cheap enough to call at every replanning.
     """
     n = gait.steps
     if len(footholds) != n + 2:
         raise InputError(f"expected {n + 2} footholds for {n} steps, got {len(footholds)}")
+    periods: tuple[float, ...] | None = None
+    if step_periods_s is not None:
+        periods = tuple(float(v) for v in step_periods_s)
+        if len(periods) != n or not all(
+            math.isfinite(v) and v > gait.double_support_s for v in periods
+        ):
+            raise InputError(
+                f"step_periods_s = {step_periods_s!r} is invalid: expected {n} finite durations "
+                f"> double_support_s = {gait.double_support_s}"
+            )
+    durations = list(periods) if periods is not None else [gait.step_period_s] * n
+    t0 = gait.initial_double_support_s
+    # Steps before the first changed one keep the uniform plan's start times exactly.
+    starts = [t0]
+    uniform = True
+    for i, v in enumerate(durations):
+        uniform = uniform and v == gait.step_period_s
+        starts.append(t0 + (i + 1) * gait.step_period_s if uniform else starts[-1] + v)
     feet = [
         SupportPolygon.from_vertices(
             foot_rectangle_xy_m(f.position_xy_m, gait.foot_length_m, gait.foot_width_m, f.yaw_rad)
@@ -244,13 +269,12 @@ def plan_from_footholds(
     final_rest = _mid(footholds[n].position_xy_m, footholds[n + 1].position_xy_m)
     ref = backward_cp_recursion(
         step_zmp,
-        [gait.step_period_s] * n,
+        durations,
         final_rest,
         start_rest,
         gait.initial_double_support_s,
         omega_per_s,
     )
-    t0 = gait.initial_double_support_s
     segments: list[Segment] = [
         Segment(
             kind="initial_stand",
@@ -279,8 +303,8 @@ def plan_from_footholds(
             Segment(
                 kind="step",
                 index=i,
-                start_time_s=t0 + (i - 1) * gait.step_period_s,
-                duration_s=gait.step_period_s,
+                start_time_s=starts[i - 1],
+                duration_s=durations[i - 1],
                 zmp_ref_xy_m=footholds[i].position_xy_m,
                 cp_start_xy_m=ref.step_cp_start_xy_m[i - 1],
                 cp_end_xy_m=ref.step_cp_end_xy_m[i - 1],
@@ -289,14 +313,14 @@ def plan_from_footholds(
                 swing_to_foothold=i + 1,
                 double_support_s=gait.double_support_s,
                 support_phases=tuple(phases),
-                law_period_s=gait.step_period_s,
+                law_period_s=durations[i - 1],
             )
         )
     segments.append(
         Segment(
             kind="final_stand",
             index=n + 1,
-            start_time_s=t0 + n * gait.step_period_s,
+            start_time_s=starts[n],
             duration_s=gait.final_stand_s,
             zmp_ref_xy_m=final_rest,
             cp_start_xy_m=final_rest,
@@ -317,6 +341,7 @@ def plan_from_footholds(
         segments=tuple(segments),
         final_rest_xy_m=final_rest,
         _starts=tuple(s.start_time_s for s in segments),
+        step_periods_s=periods,
     )
 
 

@@ -390,3 +390,21 @@ def test_a_ten_step_cpt_walk_stays_up() -> None:
     outcome, _ = run_scenario(LoadedScenario(scenario, None, text), None)
     assert not outcome.fell, outcome.fall_reason
     assert outcome.metrics["final_position_error_m"] < 0.05
+
+
+@pytest.mark.slow
+def test_landing_earlier_is_what_saves_cpt_from_a_140_n_forward_push() -> None:
+    """The push table's headline: 140 N for 0.2 s at mid swing of step 3, CPT, rigid ground,
+    falls with the ankle alone and with stepping at the plan's timing, and is survived when the
+    step may land earlier."""
+    from walker_sim.analysis.push_recovery import PushCase, walker_survives
+
+    base = (Path(__file__).parents[1] / "scenarios/walker/nominal_ecpt_rigid.yaml").read_text()
+    fixed_timing = base.replace(
+        "controller:\n", "controller:\n  step_adjustment: {adapt_timing: false}\n", 1
+    )
+    assert fixed_timing != base
+    case = PushCase("cpt", "rigid", "forward", stepping=True)
+    assert walker_survives(base, case, 140.0)
+    assert not walker_survives(fixed_timing, case, 140.0)
+    assert not walker_survives(base, PushCase("cpt", "rigid", "forward"), 140.0)

@@ -544,6 +544,7 @@ class WalkerRun:
                 step=adjustment.step_index,
                 landing_xy_m=[x, y],
                 offset_xy_m=[dx, dy],
+                earlier_s=adjustment.earlier_s,
             )
         self._adjustments_reported = len(adjuster.adjustments)
 

@@ -21,7 +21,7 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         """The largest forward and lateral 0.2 s push per law and ground below which every
         push on a 5 N grid (scanned up from 40 N) is survived, ankle only and with step
-        adjustment, beside the LIPM's figures (about 15 minutes on 2 cores)."""
+        adjustment, beside the LIPM's figures (about 17 minutes on 2 cores)."""
         from walker_sim.analysis.push_recovery import write_table
 
         typer.echo(write_table(base, out, workers=workers))

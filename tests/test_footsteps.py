@@ -115,7 +115,7 @@ def test_a_shortened_step_moves_the_rest_of_the_walk_earlier() -> None:
     base = plan_from_footholds(gait, footholds, OMEGA)
     periods = [1.2, 1.2, 0.95, 1.2, 1.2, 1.2]  # step 3 lands 0.25 s early
     plan = plan_from_footholds(gait, footholds, OMEGA, periods)
-    assert plan.step_periods_s == tuple(periods)
+    assert plan.step_durations_s == tuple(periods)
     for i in (1, 2, 3):  # steps up to the shortened one start when they did
         assert plan.step_segment(i).start_time_s == base.step_segment(i).start_time_s
     assert plan.step_segment(3).duration_s == 0.95

@@ -6,18 +6,20 @@ from __future__ import annotations
 import math
 from dataclasses import replace
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
 
 from walker_sim.control.step_adjustment import (
+    Adjustment,
     StepAdjuster,
     StepAdjustmentParams,
     clamp_to_com_reach,
     clamp_to_reach,
     predicted_com_xy_m,
-    predicted_cp_offset_xy_m,
     replanned_swing,
+    support_zmp_and_offset_xy_m,
 )
 from walker_sim.control.swing import SwingTrajectory
 from walker_sim.core.footsteps import Foothold
@@ -29,6 +31,13 @@ from walker_sim.scenario import LoadedScenario, parse_scenario
 from walker_sim.scenario_convert import push_force_world_n
 
 OMEGA = math.sqrt(9.81 / 0.668)
+
+
+def _offset_xy_m(*args: Any) -> np.ndarray:
+    """Δ of support_zmp_and_offset_xy_m (the predicted minus the planned end-of-step CP)."""
+    return support_zmp_and_offset_xy_m(*args)[1]
+
+
 FOOT = SupportPolygon.from_vertices(foot_rectangle_xy_m((0.5, -0.1), 0.1675, 0.11))
 
 
@@ -45,7 +54,7 @@ def test_no_offset_while_the_foot_can_absorb_the_error() -> None:
     p_ref = np.array([0.5, -0.1])
     cp_ref = np.array([0.52, -0.08])
     cp = cp_ref + np.array([0.005, 0.003])  # small: p* = p_ref + E/(E-1) err stays in the foot
-    delta = predicted_cp_offset_xy_m(cp, cp_ref, p_ref, FOOT, OMEGA, 0.3)
+    delta = _offset_xy_m(cp, cp_ref, p_ref, FOOT, OMEGA, 0.3)
     assert np.allclose(delta, 0.0, atol=1e-12)
 
 
@@ -56,7 +65,7 @@ def test_offset_is_the_cp_error_left_at_touchdown_with_the_zmp_on_the_foot_edge(
     p_ref = np.array([0.5, -0.1])
     cp_ref = np.array([0.52, -0.08])
     cp = cp_ref + np.array([0.02, 0.12])  # a lateral push: p* lies far outside the foot
-    delta = predicted_cp_offset_xy_m(cp, cp_ref, p_ref, FOOT, OMEGA, time_left_s)
+    delta = _offset_xy_m(cp, cp_ref, p_ref, FOOT, OMEGA, time_left_s)
     growth = math.exp(OMEGA * time_left_s)
     p_star = p_ref + growth / (growth - 1.0) * (cp - cp_ref)
     p_edge = np.array(FOOT.project_point(float(p_star[0]), float(p_star[1])))
@@ -165,11 +174,11 @@ def _retiming_case() -> tuple:
     return args, support, swing, landing, stance
 
 
-def _left_for_next_step(adjustment: object, args: tuple, support: SupportPolygon) -> float:
+def _left_for_next_step(adjustment: Adjustment, args: tuple, support: SupportPolygon) -> float:
     """|Δ| on the re-planned walk: the CP error the support cannot absorb by its touchdown."""
     t, cp, p_ref = args[0], args[3], args[5]
-    step = adjustment.plan.step_segment(2)  # type: ignore[attr-defined]
-    left = predicted_cp_offset_xy_m(
+    step = adjustment.plan.step_segment(2)
+    left = _offset_xy_m(
         cp,
         np.array(step.cp_ref_xy_m(t - step.start_time_s, OMEGA)),
         p_ref,
@@ -190,7 +199,7 @@ def test_a_push_beyond_reach_lands_earlier_and_leaves_less_to_the_next_step(
     params = StepAdjustmentParams(max_swing_speed_m_s=speed_m_s)
     retimed = StepAdjuster(params, OMEGA).update(*args, com_m=com)
     assert fixed is not None and retimed is not None
-    assert fixed.earlier_s == 0.0 and fixed.plan.step_periods_s is None
+    assert fixed.earlier_s == 0.0 and fixed.plan.step_durations_s == (1.2,) * 4
     t = args[0]
     # Fixed timing: the reach limits leave part of the CP error for the next step.
     assert _left_for_next_step(fixed, args, support) > params.retime_residual_m

@@ -184,20 +184,6 @@ def support_zmp_and_offset_xy_m(
     return p_support, (1.0 - growth) * (p_support - p_ref) + growth * error
 
 
-def predicted_cp_offset_xy_m(
-    cp_xy_m: NDArray[np.float64],
-    cp_ref_xy_m: NDArray[np.float64],
-    zmp_ref_xy_m: NDArray[np.float64],
-    support: SupportPolygon,
-    omega_per_s: float,
-    time_left_s: float,
-) -> NDArray[np.float64]:
-    """Δ of :func:`support_zmp_and_offset_xy_m`."""
-    return support_zmp_and_offset_xy_m(
-        cp_xy_m, cp_ref_xy_m, zmp_ref_xy_m, support, omega_per_s, time_left_s
-    )[1]
-
-
 def predicted_com_xy_m(
     com_xy_m: NDArray[np.float64],
     cp_xy_m: NDArray[np.float64],
@@ -256,6 +242,14 @@ def clamp_to_reach(
             stance.position_xy_m[1] + s * local_x + c * local_y,
         ]
     )
+
+
+def earlier_than_planned_s(plan: FootstepPlan, step_index: int) -> float:
+    """How much earlier than the gait's period step ``step_index`` of ``plan`` ends [s] (step
+    timing adaptation only ever shortens steps; 0 outside the steps)."""
+    if not 1 <= step_index <= plan.gait.steps:
+        return 0.0
+    return plan.gait.step_period_s - plan.segments[step_index].duration_s
 
 
 def translated_footholds(
@@ -376,7 +370,7 @@ class Adjustment:
     offset_from_original_xy_m: XY  # landing point minus where it was planned before this step
     time_left_s: float
     moved_xy_m: XY = (0.0, 0.0)  # how far this re-plan moved the footholds
-    earlier_s: float = 0.0  # how much earlier than planned before this re-plan the foot lands
+    earlier_s: float = 0.0  # how much earlier than the gait's period the step now lands
 
 
 class StepAdjuster:
@@ -391,7 +385,6 @@ class StepAdjuster:
         self._last_replan_s = -math.inf
         self._moved: set[int] = set()  # footholds moved by a prediction
         self._landed: set[int] = set()  # footholds whose touchdown has been checked
-        self._earlier_s = 0.0  # how much earlier than planned the current step lands
         self.adjustments: list[Adjustment] = []  # every re-plan, in order (for logs and tests)
 
     def update(
@@ -423,7 +416,6 @@ class StepAdjuster:
             self._step = step_index
             self._active = False
             self._original_landing = current.copy()
-            self._earlier_s = 0.0
         time_left = swing.end_time_s - time_s
         loaded = swing_foot_force_z_n > params.contact_force_n
         if loaded and time_left < 0.5 * swing.duration_s:
@@ -480,14 +472,10 @@ class StepAdjuster:
             return None
         footholds = translated_footholds(plan.footholds, landing_index, move)
         landing = footholds[landing_index]
-        periods = plan.step_periods_s
-        if earlier > 0.0:
-            new_periods = list(periods or [plan.gait.step_period_s] * plan.gait.steps)
-            new_periods[step_index - 1] -= earlier
-            periods = tuple(new_periods)
+        periods = list(plan.step_durations_s)
+        periods[step_index - 1] -= earlier
         self._last_replan_s = time_s
         self._moved.add(landing_index)
-        self._earlier_s += earlier
         return self._record(
             "predicted",
             time_s,
@@ -625,7 +613,7 @@ class StepAdjuster:
             "landed",
             time_s,
             foothold_index - 1,
-            plan_from_footholds(plan.gait, footholds, plan.omega_per_s, plan.step_periods_s),
+            plan_from_footholds(plan.gait, footholds, plan.omega_per_s, plan.step_durations_s),
             new_swing,
             np.asarray(landing.position_xy_m),
             time_left,
@@ -658,7 +646,7 @@ class StepAdjuster:
             offset_from_original_xy_m=(float(moved[0]), float(moved[1])),
             time_left_s=time_left_s,
             moved_xy_m=(float(moved_xy_m[0]), float(moved_xy_m[1])),
-            earlier_s=self._earlier_s if step_index == self._step else 0.0,
+            earlier_s=earlier_than_planned_s(plan, step_index),
         )
         self.adjustments.append(adjustment)
         return adjustment

@@ -156,11 +156,16 @@ class FootstepPlan:
     segments: tuple[Segment, ...]
     final_rest_xy_m: XY
     _starts: tuple[float, ...] = field(repr=False)
-    step_periods_s: tuple[float, ...] | None = None  # None: every step lasts gait.step_period_s
 
     @property
     def duration_s(self) -> float:
         return self.segments[-1].end_time_s
+
+    @property
+    def step_durations_s(self) -> tuple[float, ...]:
+        """How long each step lasts [s] (``gait.step_period_s`` unless timing adaptation shortened
+        it); passed back to :func:`plan_from_footholds`, it gives the same segment times."""
+        return tuple(segment.duration_s for segment in self.segments[1:-1])
 
     @property
     def last_touchdown_time_s(self) -> float:
@@ -341,7 +346,6 @@ def plan_from_footholds(
         segments=tuple(segments),
         final_rest_xy_m=final_rest,
         _starts=tuple(s.start_time_s for s in segments),
-        step_periods_s=periods,
     )
 
 

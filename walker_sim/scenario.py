@@ -128,6 +128,10 @@ class StepAdjustmentConfig(StrictModel):
     """An earlier touchdown is never less than this far ahead."""
     max_swing_speed_m_s: Annotated[float, Field(gt=0.0, le=10.0, allow_inf_nan=False)] = 1.0
     """Nor so early that the swing foot must average more than this to its landing point."""
+    max_extra_steps: Annotated[int, Field(ge=0, le=20, multiple_of=2)] = 0
+    """End of the walk (needs `enabled`): when the CP runs away outside the final support, add a
+    capture step towards it and a step that brings the other foot beside (two steps each time),
+    at most this many steps in all (an even number; 0: the walk ends with its planned steps)."""
 
     @model_validator(mode="after")
     def _widths_ordered(self) -> StepAdjustmentConfig:
@@ -135,6 +139,11 @@ class StepAdjustmentConfig(StrictModel):
             raise ValueError(
                 f"min_step_width_m ({self.min_step_width_m}) must not exceed "
                 f"max_step_width_m ({self.max_step_width_m})"
+            )
+        if self.max_extra_steps and not self.enabled:
+            raise ValueError(
+                f"max_extra_steps ({self.max_extra_steps}) needs enabled: true (the extra steps "
+                "are part of the online step adjustment)"
             )
         return self
 

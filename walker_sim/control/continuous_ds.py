@@ -50,7 +50,11 @@ class ContinuousDsReference:
         targets = [np.asarray(s.zmp_ref_xy_m, dtype=float) for s in segments]
         # Pieces per segment: segment 0 (initial stand) is constant; each later segment ramps from
         # the previous segment's ZMP over `ramp_s` (its double support), then holds.
-        ramps = [0.0] + [min(ramp_s, s.duration_s) for s in segments[1:]]
+        # (A step with its own double support, the end-of-walk extra steps, ramps over it.)
+        ramps = [0.0] + [
+            min(s.double_support_s if s.kind == "step" else ramp_s, s.duration_s)
+            for s in segments[1:]
+        ]
         rest_start = np.asarray(segments[0].cp_start_xy_m, dtype=float)
         rest_end = np.asarray(plan.final_rest_xy_m, dtype=float)
         initial = targets[0].copy()
@@ -64,7 +68,7 @@ class ContinuousDsReference:
         targets[0] = initial
         cp_starts = self._backward(targets, ramps, segments, rest_end)
         pieces: list[ZmpPiece] = []
-        com = rest_start.copy()
+        com = np.asarray(plan.start_com_xy_m, dtype=float).copy()
         for i, segment in enumerate(segments):
             previous = targets[i - 1] if i > 0 else targets[0]
             xi = cp_starts[i]

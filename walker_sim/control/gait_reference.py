@@ -60,15 +60,14 @@ class GaitReference:
         swing, the others are planned from the plan's footholds (online step adjustment)."""
         self.plan = plan
         segments = plan.segments
-        start_rest = segments[0].cp_start_xy_m
-        x0 = np.array(start_rest, dtype=float)
+        x0 = np.array(plan.start_com_xy_m, dtype=float)
         self._com_start = []
         for segment in segments:
             self._com_start.append(x0.copy())
             x0 = self._com_at(segment, x0, segment.duration_s)
         self._swings: dict[int, SwingTrajectory] = {}
         for segment in segments:
-            if segment.kind == "step":
+            if plan.has_swing(segment.index):
                 given = swings.get(segment.index)
                 self._swings[segment.index] = (
                     given if given is not None else self._plan_swing(segment)

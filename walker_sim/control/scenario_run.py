@@ -125,6 +125,7 @@ def step_adjustment_params(
         adapt_timing=config.adapt_timing,
         min_retimed_time_left_s=config.min_retimed_time_left_s,
         max_swing_speed_m_s=config.max_swing_speed_m_s,
+        max_extra_steps=config.max_extra_steps,
     )
 
 
@@ -434,7 +435,8 @@ class WalkerRun:
         t_s = 0.0
         profile = self.profile
         clock = time.perf_counter
-        for tick in range(self.n_ticks):
+        tick = 0
+        while tick < self.n_ticks:
             t_s = tick * self.control_period_s
             c0 = clock() if profile else 0.0
             est = estimator.update(data)
@@ -454,7 +456,7 @@ class WalkerRun:
                 break
             sample = controller.sample
             if sample.segment_index != last_segment:
-                segment = self.plan.segments[sample.segment_index]
+                segment = controller.plan.segments[sample.segment_index]
                 self._event(
                     t_s,
                     "segment",
@@ -466,6 +468,7 @@ class WalkerRun:
             adjuster = controller.step_adjuster
             if adjuster is not None and len(adjuster.adjustments) > self._adjustments_reported:
                 self._adjustment_events(adjuster)
+                self._extend_run(controller.plan.duration_s)
             robot.ctrl_from_q_joints(q_target, out=data.ctrl)
             if tick % self.monitor_every == 0:
                 self._monitor(truth)
@@ -487,6 +490,7 @@ class WalkerRun:
                 row[5] = clock() - c3
                 row[6] = c3 - c2
             self.ticks_run = tick + 1
+            tick += 1
             if not np.all(np.isfinite(data.qpos)):
                 self._event(t_s, "diverged", "non-finite simulator state", "error")
                 raise SimulationDiverged(
@@ -497,6 +501,17 @@ class WalkerRun:
                 self._event(fall.time_s, "fall", fall.reason, "error")
                 break
         return self._outcome(fall, ik_error, t_s)
+
+    def _extend_run(self, plan_duration_s: float) -> None:
+        """Run until the end of the plan's final stand when extra steps made the walk longer."""
+        n_ticks = round(plan_duration_s / self.control_period_s)
+        if n_ticks <= self.n_ticks:
+            return
+        if self.profile:
+            grown = np.zeros((n_ticks, self.stage_s.shape[1]))
+            grown[: self.stage_s.shape[0]] = self.stage_s
+            self.stage_s = grown
+        self.n_ticks = n_ticks
 
     def _touchdowns(self, t_s: float, est: StateEstimate) -> None:
         for foot in range(2):
@@ -519,6 +534,18 @@ class WalkerRun:
             x, y = adjustment.landing_xy_m
             dx, dy = adjustment.offset_from_original_xy_m
             mx, my = adjustment.moved_xy_m
+            if adjustment.kind == "extra":
+                self._event(
+                    adjustment.time_s,
+                    "extra_steps",
+                    f"the CP left the final support: step {adjustment.step_index} lands at "
+                    f"({x:.3f}, {y:.3f}) m in {adjustment.time_left_s:.2f} s, then the other foot "
+                    f"beside it (the plan now has {adjustment.plan.gait.steps} steps)",
+                    step=adjustment.step_index,
+                    landing_xy_m=[x, y],
+                    plan_steps=adjustment.plan.gait.steps,
+                )
+                continue
             if adjustment.kind == "landed":
                 self._event(
                     adjustment.time_s,

@@ -71,9 +71,10 @@ from typing import Literal
 import numpy as np
 from numpy.typing import NDArray
 
+from walker_sim.control.extra_steps import capture_prediction_xy_m, recovery_plan
 from walker_sim.control.swing import SwingTrajectory, quintic_coefficients
-from walker_sim.core.footsteps import Foothold, FootstepPlan, plan_from_footholds
-from walker_sim.core.zmp import SupportPolygon
+from walker_sim.core.footsteps import Foothold, FootstepPlan, replanned
+from walker_sim.core.zmp import SupportPolygon, foot_rectangle_xy_m
 from walker_sim.errors import InputError
 
 XY = tuple[float, float]
@@ -109,6 +110,12 @@ class StepAdjustmentParams:
     max_swing_speed_m_s: float = 1.0  # ... and at most this mean speed to the landing point
     retime_resolution_s: float = 0.01  # touchdown moves earlier in steps of this
     retime_residual_m: float = 0.02  # landing error left by the reach limits that retimes a step
+    max_extra_steps: int = 0  # end-of-walk steps that may be added (even: two at a time; 0: none)
+    extra_step_trigger_m: float = 0.02  # CP this far outside the final support asks for them
+    extra_step_confirm_s: float = 0.02  # ... for this long without a break
+    extra_step_growth_m: float = 0.01  # ... and has gone this much farther out since it left
+    extra_step_transfer_s: float = 0.15  # double support before the capture step lifts its foot
+    extra_step_swing_s: float = 0.5  # and its swing
 
     def __post_init__(self) -> None:
         if self.max_reach_from_com_m is not None and not (
@@ -146,7 +153,30 @@ class StepAdjustmentParams:
                     f"StepAdjustmentParams.{name} = {value!r} is invalid: expected a finite "
                     "number >= 0"
                 )
-        for name in ("max_swing_speed_m_s", "retime_resolution_s"):
+        if (
+            not isinstance(self.max_extra_steps, int)
+            or isinstance(self.max_extra_steps, bool)
+            or self.max_extra_steps < 0
+            or self.max_extra_steps % 2
+        ):
+            raise InputError(
+                f"StepAdjustmentParams.max_extra_steps = {self.max_extra_steps!r} is invalid: "
+                "expected an even integer >= 0 (each recovery adds a capture step and a closing "
+                "step)"
+            )
+        for name in ("extra_step_trigger_m", "extra_step_confirm_s", "extra_step_growth_m"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value >= 0.0):
+                raise InputError(
+                    f"StepAdjustmentParams.{name} = {value!r} is invalid: expected a finite "
+                    "number >= 0"
+                )
+        for name in (
+            "max_swing_speed_m_s",
+            "retime_resolution_s",
+            "extra_step_transfer_s",
+            "extra_step_swing_s",
+        ):
             value = getattr(self, name)
             if not (math.isfinite(value) and value > 0.0):
                 raise InputError(
@@ -242,14 +272,6 @@ def clamp_to_reach(
             stance.position_xy_m[1] + s * local_x + c * local_y,
         ]
     )
-
-
-def earlier_than_planned_s(plan: FootstepPlan, step_index: int) -> float:
-    """How much earlier than the gait's period step ``step_index`` of ``plan`` ends [s] (step
-    timing adaptation only ever shortens steps; 0 outside the steps)."""
-    if not 1 <= step_index <= plan.gait.steps:
-        return 0.0
-    return plan.gait.step_period_s - plan.segments[step_index].duration_s
 
 
 def translated_footholds(
@@ -356,12 +378,13 @@ def replanned_swing(
 class Adjustment:
     """A re-planned walk: the new plan, the current step's new swing and what moved.
 
-    ``kind``: "predicted" (the landing moved with the predicted CP) or "landed" (the plan moved to
-    where the foot actually landed). ``swing`` is None when the current step's swing has not
-    started (it is then planned from the new plan).
+    ``kind``: "predicted" (the landing moved with the predicted CP), "landed" (the plan moved to
+    where the foot actually landed) or "extra" (end-of-walk steps added, ``step_index`` being the
+    capture step). ``swing`` is None when the current step's swing has not started (it is then
+    planned from the new plan).
     """
 
-    kind: Literal["predicted", "landed"]
+    kind: Literal["predicted", "landed", "extra"]
     time_s: float
     step_index: int
     plan: FootstepPlan
@@ -376,12 +399,24 @@ class Adjustment:
 class StepAdjuster:
     """Decides, each control tick of a step, whether to move where the walk goes next."""
 
-    def __init__(self, params: StepAdjustmentParams, omega_per_s: float) -> None:
+    def __init__(
+        self,
+        params: StepAdjustmentParams,
+        omega_per_s: float,
+        sole_size_m: tuple[float, float] | None = None,
+    ) -> None:
+        """``sole_size_m``: (length, width) of the area a stance foot offers the ZMP, its margin
+        taken off (None: the plan's foot size), for the end-of-walk extra steps."""
         self.params = params
         self.omega = omega_per_s
+        self.sole_size_m = sole_size_m
+        self._outside_since: float | None = None  # the CP left the final support then
+        self._outside_first_m = 0.0  # ... by this much
+        self.extra_steps_added = 0
         self._step = -1
         self._active = False
         self._original_landing = np.zeros(2)
+        self._planned_duration_s = 0.0  # the current step's duration before any retiming
         self._last_replan_s = -math.inf
         self._moved: set[int] = set()  # footholds moved by a prediction
         self._landed: set[int] = set()  # footholds whose touchdown has been checked
@@ -416,6 +451,7 @@ class StepAdjuster:
             self._step = step_index
             self._active = False
             self._original_landing = current.copy()
+            self._planned_duration_s = plan.segments[step_index].duration_s
         time_left = swing.end_time_s - time_s
         loaded = swing_foot_force_z_n > params.contact_force_n
         if loaded and time_left < 0.5 * swing.duration_s:
@@ -480,7 +516,7 @@ class StepAdjuster:
             "predicted",
             time_s,
             step_index,
-            plan_from_footholds(plan.gait, footholds, plan.omega_per_s, periods),
+            replanned(plan, footholds, periods),
             replanned_swing(
                 swing,
                 time_s,
@@ -613,16 +649,113 @@ class StepAdjuster:
             "landed",
             time_s,
             foothold_index - 1,
-            plan_from_footholds(plan.gait, footholds, plan.omega_per_s, plan.step_durations_s),
+            replanned(plan, footholds),
             new_swing,
             np.asarray(landing.position_xy_m),
             time_left,
             error,
         )
 
+    @property
+    def wants_extra_steps(self) -> bool:
+        """Whether end-of-walk extra steps may still be added."""
+        params = self.params
+        return params.predict and self.extra_steps_added + 2 <= params.max_extra_steps
+
+    def final_stand(
+        self,
+        time_s: float,
+        plan: FootstepPlan,
+        cp_xy_m: NDArray[np.float64],
+        support: SupportPolygon,
+        com_ref_xy_m: NDArray[np.float64],
+        com_m: NDArray[np.float64] | None = None,
+        foot_force_z_n: tuple[float, float] = (math.inf, math.inf),
+    ) -> Adjustment | None:
+        """In the final stand: a new short walk (a capture step and a closing step) once the CP
+        has stayed more than ``extra_step_trigger_m`` outside ``support`` (the controller's
+        polygon of both feet) for ``extra_step_confirm_s`` and runs away, else None (the trigger's
+        conditions are in :mod:`walker_sim.control.extra_steps`). ``com_ref_xy_m``: the CoM
+        reference now, where the new walk's CoM reference starts; ``com_m``: the measured CoM,
+        for the reach limit; ``foot_force_z_n``: (left, right) normal forces."""
+        params = self.params
+        if not self.wants_extra_steps:
+            return None
+        if time_s - plan.segments[-1].start_time_s < plan.gait.double_support_s:
+            # The weight is still moving onto both feet (the reference ZMP ramps over the
+            # gait's double support): the law and the ankles may still bring the CP back.
+            return None
+        cx, cy = float(cp_xy_m[0]), float(cp_xy_m[1])
+        px, py = support.project_point(cx, cy)
+        outside = math.hypot(cx - px, cy - py)
+        if outside <= params.extra_step_trigger_m:
+            self._outside_since = None
+            return None
+        if self._outside_since is None:
+            self._outside_since = time_s
+            self._outside_first_m = outside
+        if time_s - self._outside_since < params.extra_step_confirm_s - 1e-9:
+            return None
+        if min(foot_force_z_n) < params.contact_force_n:
+            # A foot is tipping or bouncing: the CP estimate anchored on the feet is not to be
+            # trusted (as in :meth:`update`); wait until both carry weight.
+            return None
+        if outside <= self._outside_first_m + params.extra_step_growth_m:
+            # Not running away (yet): a CP that left the polygon at touchdown and is coming back,
+            # held by the part of the sole beyond the controller's ZMP margin.
+            return None
+        self._outside_since = None
+        n = plan.gait.steps
+        feet = (plan.footholds[n], plan.footholds[n + 1])
+        near = min(range(2), key=lambda i: math.dist(feet[i].position_xy_m, (cx, cy)))
+        stance, swinging = feet[near], feet[1 - near]
+        length, width = (
+            (plan.gait.foot_length_m, plan.gait.foot_width_m)
+            if self.sole_size_m is None
+            else self.sole_size_m
+        )
+        sole = SupportPolygon.from_vertices(
+            foot_rectangle_xy_m(stance.position_xy_m, length, width, stance.yaw_rad)
+        )
+        cp = np.array([cx, cy])
+        lift_off, desired = capture_prediction_xy_m(
+            cp,
+            support,
+            sole,
+            self.omega,
+            params.extra_step_transfer_s,
+            params.extra_step_swing_s,
+        )
+        p_swing = np.array(sole.project_point(float(lift_off[0]), float(lift_off[1])))
+        current = np.asarray(swinging.position_xy_m, dtype=float)
+        time_left = params.extra_step_transfer_s + params.extra_step_swing_s
+        landing = self._reachable(
+            desired, current, com_m, cp, p_swing, stance, swinging.side, time_left
+        )
+        recovery = recovery_plan(
+            plan,
+            time_s,
+            stance,
+            swinging,
+            (float(landing[0]), float(landing[1])),
+            (cx, cy),
+            (float(com_ref_xy_m[0]), float(com_ref_xy_m[1])),
+            params.extra_step_transfer_s,
+            params.extra_step_swing_s,
+        )
+        self.extra_steps_added += 2
+        # The new walk numbers its steps and footholds afresh.
+        self._step = -1
+        self._active = False
+        self._moved.clear()
+        self._landed.clear()
+        return self._record(
+            "extra", time_s, 1, recovery, None, landing, time_left, landing - current
+        )
+
     def _record(
         self,
-        kind: Literal["predicted", "landed"],
+        kind: Literal["predicted", "landed", "extra"],
         time_s: float,
         step_index: int,
         plan: FootstepPlan,
@@ -646,7 +779,11 @@ class StepAdjuster:
             offset_from_original_xy_m=(float(moved[0]), float(moved[1])),
             time_left_s=time_left_s,
             moved_xy_m=(float(moved_xy_m[0]), float(moved_xy_m[1])),
-            earlier_s=earlier_than_planned_s(plan, step_index),
+            earlier_s=(
+                self._planned_duration_s - plan.segments[step_index].duration_s
+                if step_index == self._step
+                else 0.0
+            ),
         )
         self.adjustments.append(adjustment)
         return adjustment

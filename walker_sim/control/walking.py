@@ -142,8 +142,12 @@ class WalkingController:
         # kinematics, IK QP assembly + solve (filled only when `timed` is set).
         self.timed = False
         self.stage_s = np.zeros(4)
+        sole = (
+            self._foot_size[0][0] - 2.0 * params.zmp_margin_m,
+            self._foot_size[0][1] - 2.0 * params.zmp_margin_m,
+        )
         self.step_adjuster = (
-            StepAdjuster(params.step_adjustment, self.omega)
+            StepAdjuster(params.step_adjustment, self.omega, (float(sole[0]), float(sole[1])))
             if params.step_adjustment is not None
             else None
         )
@@ -287,9 +291,21 @@ class WalkingController:
     ) -> bool:
         """Online step adjustment (step_adjustment module); True if the walk was re-planned."""
         segment = self.plan.segments[sample.segment_index]
-        if segment.kind != "step":
+        if segment.kind == "final_stand":
+            if not adjuster.wants_extra_steps:
+                return False
+            adjustment = adjuster.final_stand(
+                time_s,
+                self.plan,
+                est.cp_xy_m,
+                self._support_polygon(sample, est),
+                sample.com_ref_xy_m,
+                est.com_m,
+                (float(est.foot_force_z_n[0]), float(est.foot_force_z_n[1])),
+            )
+        elif segment.kind != "step":
             return False
-        if sample.swing_foot < 0:  # double support: the foot that just landed is the stance foot
+        elif sample.swing_foot < 0:  # double support: the foot that just landed is the stance foot
             stance = 0 if sample.foot_foothold[0] == segment.index else 1
             adjustment = adjuster.touchdown(
                 time_s,
@@ -324,6 +340,9 @@ class WalkingController:
         """Walk on a re-planned footstep plan from now on (moved footholds; with step timing
         adaptation, the current step shortened and the later ones earlier)."""
         plan = adjustment.plan
+        if adjustment.kind == "extra":  # a new walk: its segments are numbered afresh
+            self._polygon_key = (-1, -1)
+            self._law_step_key = (-1, -1)
         self.plan = plan
         swings = {} if adjustment.swing is None else {adjustment.step_index: adjustment.swing}
         self.reference.replan(plan, swings)

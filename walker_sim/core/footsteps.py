@@ -156,6 +156,8 @@ class FootstepPlan:
     segments: tuple[Segment, ...]
     final_rest_xy_m: XY
     _starts: tuple[float, ...] = field(repr=False)
+    start_com_xy_m: XY = (0.0, 0.0)  # the planned CoM when the initial stand begins
+    starts_at_rest: bool = True  # False: from a moving state (start_cp_xy_m / start_com_xy_m)
 
     @property
     def duration_s(self) -> float:
@@ -166,6 +168,18 @@ class FootstepPlan:
         """How long each step lasts [s] (``gait.step_period_s`` unless timing adaptation shortened
         it); passed back to :func:`plan_from_footholds`, it gives the same segment times."""
         return tuple(segment.duration_s for segment in self.segments[1:-1])
+
+    @property
+    def step_double_supports_s(self) -> tuple[float, ...]:
+        """Each step's double support [s] (``gait.double_support_s`` unless extra steps were added
+        at the end of the walk); passed back to :func:`plan_from_footholds` with
+        :attr:`step_durations_s`, it gives the same plan."""
+        return tuple(segment.double_support_s for segment in self.segments[1:-1])
+
+    def has_swing(self, step_index: int) -> bool:
+        """Whether step ``step_index`` lifts a foot (a step of double support only does not)."""
+        segment = self.segments[step_index]
+        return segment.kind == "step" and segment.double_support_s < segment.duration_s
 
     @property
     def last_touchdown_time_s(self) -> float:
@@ -233,30 +247,58 @@ def plan_from_footholds(
     footholds: Sequence[Foothold],
     omega_per_s: float,
     step_periods_s: Sequence[float] | None = None,
+    step_double_supports_s: Sequence[float] | None = None,
+    start_time_s: float = 0.0,
+    start_cp_xy_m: XY | None = None,
+    start_com_xy_m: XY | None = None,
 ) -> FootstepPlan:
     """Segment timing, reference ZMP, CP reference and support polygons for ``footholds``.
 
     ``footholds`` follows the indexing of the module docstring and must hold ``gait.steps + 2``
     entries. ``step_periods_s``: the duration of each step (``gait.steps`` entries, each longer
-    than ``gait.double_support_s``; online step timing adaptation shortens some); None: every step
+    than its double support; online step timing adaptation shortens some); None: every step
     lasts ``gait.step_period_s``, with the segment times of the uniform plan to the last bit.
+    ``step_double_supports_s``: each step's double support (None: ``gait.double_support_s``);
+    the end-of-walk extra steps begin with one as long as the robot stood before them, and a step
+    whose double support is its whole duration has no swing (its foot stays where it is).
+    ``start_time_s``, ``start_cp_xy_m``, ``start_com_xy_m``: when the initial stand begins and the
+    CP and CoM then (default: at time 0, at rest at the mid-feet); a plan that starts from a moving
+    state carries the CP from there onto the first step within the initial stand (the end-of-walk
+    extra steps).
     Pure: no state, cheap enough to call at every replanning.
     """
     n = gait.steps
     if len(footholds) != n + 2:
         raise InputError(f"expected {n + 2} footholds for {n} steps, got {len(footholds)}")
+    supports = [gait.double_support_s] * n
+    if step_double_supports_s is not None:
+        supports = [float(v) for v in step_double_supports_s]
+        if len(supports) != n or not all(math.isfinite(v) and v >= 0.0 for v in supports):
+            raise InputError(
+                f"step_double_supports_s = {step_double_supports_s!r} is invalid: expected {n} "
+                "finite durations >= 0"
+            )
     periods: tuple[float, ...] | None = None
     if step_periods_s is not None:
         periods = tuple(float(v) for v in step_periods_s)
         if len(periods) != n or not all(
-            math.isfinite(v) and v > gait.double_support_s for v in periods
+            math.isfinite(v)
+            and v > 0.0
+            and (v > ds or (step_double_supports_s is not None and v == ds))
+            for v, ds in zip(periods, supports, strict=False)
         ):
             raise InputError(
                 f"step_periods_s = {step_periods_s!r} is invalid: expected {n} finite durations "
-                f"> double_support_s = {gait.double_support_s}"
+                f"> 0 and longer than each step's double support ({supports!r}; equal only for "
+                "a step without swing)"
             )
     durations = list(periods) if periods is not None else [gait.step_period_s] * n
-    t0 = gait.initial_double_support_s
+    if periods is None and not all(ds <= gait.step_period_s for ds in supports):
+        raise InputError(
+            f"step_double_supports_s = {step_double_supports_s!r} is invalid: expected each "
+            f"<= step_period_s = {gait.step_period_s}"
+        )
+    t0 = start_time_s + gait.initial_double_support_s
     # Steps before the first changed one keep the uniform plan's start times exactly.
     starts = [t0]
     uniform = True
@@ -270,7 +312,11 @@ def plan_from_footholds(
         for f in footholds
     ]
     step_zmp = [footholds[i].position_xy_m for i in range(1, n + 1)]
-    start_rest = _mid(footholds[0].position_xy_m, footholds[1].position_xy_m)
+    start_rest = (
+        _mid(footholds[0].position_xy_m, footholds[1].position_xy_m)
+        if start_cp_xy_m is None
+        else (float(start_cp_xy_m[0]), float(start_cp_xy_m[1]))
+    )
     final_rest = _mid(footholds[n].position_xy_m, footholds[n + 1].position_xy_m)
     ref = backward_cp_recursion(
         step_zmp,
@@ -284,26 +330,28 @@ def plan_from_footholds(
         Segment(
             kind="initial_stand",
             index=0,
-            start_time_s=0.0,
-            duration_s=t0,
+            start_time_s=start_time_s,
+            duration_s=gait.initial_double_support_s,
             zmp_ref_xy_m=ref.initial_zmp_xy_m,
             cp_start_xy_m=start_rest,
             cp_end_xy_m=ref.step_cp_start_xy_m[0],
             stance_foothold=None,
             swing_from_foothold=None,
             swing_to_foothold=None,
-            double_support_s=t0,
+            double_support_s=gait.initial_double_support_s,
             support_phases=(SupportPhase(0.0, SupportPolygon.union_hull(feet[0:2]), True),),
-            law_period_s=t0,
+            law_period_s=gait.initial_double_support_s,
         )
     ]
     for i in range(1, n + 1):
         phases: list[SupportPhase] = []
-        if gait.double_support_s > 0.0:
+        ds = supports[i - 1]
+        if ds > 0.0:
             phases.append(
                 SupportPhase(0.0, SupportPolygon.union_hull([feet[i - 1], feet[i]]), True)
             )
-        phases.append(SupportPhase(gait.double_support_s, feet[i], False))
+        if ds < durations[i - 1]:
+            phases.append(SupportPhase(ds, feet[i], False))
         segments.append(
             Segment(
                 kind="step",
@@ -316,7 +364,7 @@ def plan_from_footholds(
                 stance_foothold=i,
                 swing_from_foothold=i - 1,
                 swing_to_foothold=i + 1,
-                double_support_s=gait.double_support_s,
+                double_support_s=ds,
                 support_phases=tuple(phases),
                 law_period_s=durations[i - 1],
             )
@@ -346,6 +394,8 @@ def plan_from_footholds(
         segments=tuple(segments),
         final_rest_xy_m=final_rest,
         _starts=tuple(s.start_time_s for s in segments),
+        start_com_xy_m=start_rest if start_com_xy_m is None else start_com_xy_m,
+        starts_at_rest=start_cp_xy_m is None and start_com_xy_m is None,
     )
 
 
@@ -359,3 +409,26 @@ def plan_footsteps(gait: GaitParams, omega_per_s: float | None = None) -> Footst
     if not (omega > 0.0 and math.isfinite(omega)):
         raise InputError(f"omega_per_s must be a positive finite number, got {omega_per_s!r}")
     return plan_from_footholds(gait, default_footholds(gait), omega)
+
+
+def replanned(
+    plan: FootstepPlan,
+    footholds: Sequence[Foothold],
+    step_periods_s: Sequence[float] | None = None,
+) -> FootstepPlan:
+    """``plan`` on new ``footholds`` (same number), keeping its step timing and double supports
+    (or with the durations ``step_periods_s``)."""
+    periods = plan.step_durations_s if step_periods_s is None else step_periods_s
+    supports = plan.step_double_supports_s
+    uniform_ds = all(v == plan.gait.double_support_s for v in supports)
+    first = plan.segments[0]
+    return plan_from_footholds(
+        plan.gait,
+        footholds,
+        plan.omega_per_s,
+        periods,
+        None if uniform_ds else supports,
+        start_time_s=first.start_time_s,
+        start_cp_xy_m=None if plan.starts_at_rest else first.cp_start_xy_m,
+        start_com_xy_m=None if plan.starts_at_rest else plan.start_com_xy_m,
+    )

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from walker_sim.control.continuous_ds import ContinuousDsReference
-from walker_sim.control.extra_steps import beside_xy_m, capture_prediction_xy_m, cp_after_xy_m
+from walker_sim.control.extra_steps import beside_xy_m, capture_prediction_xy_m
 from walker_sim.control.gait_reference import GaitReference
 from walker_sim.control.step_adjustment import Adjustment, StepAdjuster, StepAdjustmentParams
 from walker_sim.core.footsteps import (
@@ -56,22 +56,20 @@ def _integrate_cp(cp: np.ndarray, zmp: np.ndarray, duration_s: float) -> np.ndar
     return xi
 
 
-def test_cp_after_is_the_integrated_cp_dynamics() -> None:
-    cp, zmp = np.array([0.40, 0.02]), np.array([0.35, -0.1])
-    assert np.allclose(cp_after_xy_m(cp, zmp, OMEGA, 0.5), _integrate_cp(cp, zmp, 0.5), atol=1e-4)
-
-
 def test_capture_prediction_moves_the_cp_onto_the_stance_sole_then_lets_it_run() -> None:
     plan, both, _ = _final_stand()
     stance = plan.footholds[-1]  # the right foot
     sole = SupportPolygon.from_vertices(foot_rectangle_xy_m(stance.position_xy_m, *SOLE))
     cp = np.array([stance.position_xy_m[0] + 0.11, 0.0])  # 2.6 cm ahead of the toes, mid-feet
     lift_off, touchdown = capture_prediction_xy_m(cp, both, sole, OMEGA, 0.15, 0.5)
-    # Transfer: the ZMP on the other foot's side brings the CP over the stance sole sideways.
-    assert sole.contains(lift_off[None, :], tol_m=1e-6)[0] or (
-        abs(lift_off[1] - sole.project_point(*lift_off)[1]) < 0.01
-    )
-    assert lift_off[0] > cp[0]  # ... while the forward error keeps growing
+    # Transfer: the ZMP on the other foot's side brings the CP over the stance sole sideways
+    # (from mid-feet, 4.5 cm from its inner edge) while the forward error keeps growing.
+    assert abs(lift_off[1] - sole.project_point(float(lift_off[0]), float(lift_off[1]))[1]) < 0.01
+    assert lift_off[0] > cp[0]
+    # Both pieces are eq. (7) integrated with the ZMP held: the transfer's ZMP lies in both feet.
+    p_transfer = (lift_off - math.exp(OMEGA * 0.15) * cp) / (1.0 - math.exp(OMEGA * 0.15))
+    assert both.contains(p_transfer[None, :], tol_m=1e-9)[0]
+    assert np.allclose(_integrate_cp(cp, p_transfer, 0.15), lift_off, atol=1e-4)
     # Swing: eq. (7) from the lift-off CP with the ZMP at the sole's closest point.
     p_swing = np.array(sole.project_point(float(lift_off[0]), float(lift_off[1])))
     assert np.allclose(touchdown, _integrate_cp(lift_off, p_swing, 0.5), atol=1e-4)
@@ -128,16 +126,6 @@ def test_a_plan_can_start_from_a_moving_state() -> None:
     assert again.step_double_supports_s == plan.step_double_supports_s
 
 
-def test_a_step_of_double_support_only_has_no_swing() -> None:
-    feet = plan_footsteps(GAIT, OMEGA).footholds
-    plan = plan_from_footholds(GAIT, feet, OMEGA, (1.2, 0.3, 1.2, 1.2), (0.36, 0.3, 0.36, 0.36))
-    assert plan.has_swing(1) and not plan.has_swing(2)
-    assert [p.double_support for p in plan.segments[2].support_phases] == [True]
-    reference = GaitReference(plan, 0.05)
-    sample = reference.update(plan.segments[2].start_time_s + 0.1)
-    assert sample.swing_foot == -1
-
-
 def test_bad_double_supports_are_refused() -> None:
     feet = plan_footsteps(GAIT, OMEGA).footholds
     with pytest.raises(InputError, match="step_double_supports_s"):
@@ -145,7 +133,9 @@ def test_bad_double_supports_are_refused() -> None:
     with pytest.raises(InputError, match="step_double_supports_s"):
         plan_from_footholds(GAIT, feet, OMEGA, None, (0.36, 0.36))
     with pytest.raises(InputError, match="step_periods_s"):
-        plan_from_footholds(GAIT, feet, OMEGA, (1.2, 0.3, 1.2, 1.2), (0.36, 0.4, 0.36, 0.36))
+        plan_from_footholds(GAIT, feet, OMEGA, (1.2, 0.3, 1.2, 1.2), (0.36, 0.3, 0.36, 0.36))
+    with pytest.raises(InputError, match="step_double_supports_s"):
+        plan_from_footholds(GAIT, feet, OMEGA, None, (0.36, 1.2, 0.36, 0.36))
     with pytest.raises(InputError, match="max_extra_steps"):
         StepAdjustmentParams(max_extra_steps=3)
 

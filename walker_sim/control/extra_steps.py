@@ -37,6 +37,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from walker_sim.core.footsteps import Foothold, FootstepPlan, plan_from_footholds
+from walker_sim.core.lipm import cp_after
 from walker_sim.core.zmp import SupportPolygon
 
 XY = tuple[float, float]
@@ -48,15 +49,6 @@ def beside_xy_m(foothold: Foothold, side: str, width_m: float) -> XY:
     c, s = math.cos(foothold.yaw_rad), math.sin(foothold.yaw_rad)
     x, y = foothold.position_xy_m
     return x - s * sign * width_m, y + c * sign * width_m
-
-
-def cp_after_xy_m(
-    cp_xy_m: NDArray[np.float64], zmp_xy_m: NDArray[np.float64], omega_per_s: float, time_s: float
-) -> NDArray[np.float64]:
-    """The CP ``time_s`` from now with the ZMP held at ``zmp_xy_m``, eq. (7):
-    ξ(τ) = p + e^{ωτ}(ξ − p) [m]."""
-    p = np.asarray(zmp_xy_m, dtype=float)
-    return p + math.exp(omega_per_s * time_s) * (np.asarray(cp_xy_m, dtype=float) - p)
 
 
 def capture_prediction_xy_m(
@@ -78,11 +70,11 @@ def capture_prediction_xy_m(
     if growth - 1.0 > 1e-12:
         wanted = (target - growth * cp) / (1.0 - growth)
         p_transfer = np.array(both_feet.project_point(float(wanted[0]), float(wanted[1])))
-        lift_off = cp_after_xy_m(cp, p_transfer, omega_per_s, transfer_s)
+        lift_off = cp_after(cp, p_transfer, omega_per_s, transfer_s)
     else:
         lift_off = cp
     p_swing = np.array(stance_sole.project_point(float(lift_off[0]), float(lift_off[1])))
-    return lift_off, cp_after_xy_m(lift_off, p_swing, omega_per_s, swing_s)
+    return lift_off, cp_after(lift_off, p_swing, omega_per_s, swing_s)
 
 
 def recovery_plan(

@@ -67,7 +67,7 @@ class GaitReference:
             x0 = self._com_at(segment, x0, segment.duration_s)
         self._swings: dict[int, SwingTrajectory] = {}
         for segment in segments:
-            if plan.has_swing(segment.index):
+            if segment.kind == "step":
                 given = swings.get(segment.index)
                 self._swings[segment.index] = (
                     given if given is not None else self._plan_swing(segment)

@@ -393,7 +393,7 @@ class Adjustment:
     offset_from_original_xy_m: XY  # landing point minus where it was planned before this step
     time_left_s: float
     moved_xy_m: XY = (0.0, 0.0)  # how far this re-plan moved the footholds
-    earlier_s: float = 0.0  # how much earlier than the gait's period the step now lands
+    earlier_s: float = 0.0  # how much earlier the step now lands than when it began
 
 
 class StepAdjuster:

@@ -142,12 +142,9 @@ class WalkingController:
         # kinematics, IK QP assembly + solve (filled only when `timed` is set).
         self.timed = False
         self.stage_s = np.zeros(4)
-        sole = (
-            self._foot_size[0][0] - 2.0 * params.zmp_margin_m,
-            self._foot_size[0][1] - 2.0 * params.zmp_margin_m,
-        )
+        length, width = self._foot_size[0] - 2.0 * params.zmp_margin_m  # the ZMP's area per sole
         self.step_adjuster = (
-            StepAdjuster(params.step_adjustment, self.omega, (float(sole[0]), float(sole[1])))
+            StepAdjuster(params.step_adjustment, self.omega, (float(length), float(width)))
             if params.step_adjustment is not None
             else None
         )

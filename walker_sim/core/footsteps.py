@@ -176,11 +176,6 @@ class FootstepPlan:
         :attr:`step_durations_s`, it gives the same plan."""
         return tuple(segment.double_support_s for segment in self.segments[1:-1])
 
-    def has_swing(self, step_index: int) -> bool:
-        """Whether step ``step_index`` lifts a foot (a step of double support only does not)."""
-        segment = self.segments[step_index]
-        return segment.kind == "step" and segment.double_support_s < segment.duration_s
-
     @property
     def last_touchdown_time_s(self) -> float:
         """End of the last step: the swing foot lands beside the stance foot."""
@@ -258,9 +253,8 @@ def plan_from_footholds(
     entries. ``step_periods_s``: the duration of each step (``gait.steps`` entries, each longer
     than its double support; online step timing adaptation shortens some); None: every step
     lasts ``gait.step_period_s``, with the segment times of the uniform plan to the last bit.
-    ``step_double_supports_s``: each step's double support (None: ``gait.double_support_s``);
-    the end-of-walk extra steps begin with one as long as the robot stood before them, and a step
-    whose double support is its whole duration has no swing (its foot stays where it is).
+    ``step_double_supports_s``: each step's double support (None: ``gait.double_support_s``; the
+    capture step of the end-of-walk extra steps has none).
     ``start_time_s``, ``start_cp_xy_m``, ``start_com_xy_m``: when the initial stand begins and the
     CP and CoM then (default: at time 0, at rest at the mid-feet); a plan that starts from a moving
     state carries the CP from there onto the first step within the initial stand (the end-of-walk
@@ -278,25 +272,18 @@ def plan_from_footholds(
                 f"step_double_supports_s = {step_double_supports_s!r} is invalid: expected {n} "
                 "finite durations >= 0"
             )
-    periods: tuple[float, ...] | None = None
+    durations = [gait.step_period_s] * n
     if step_periods_s is not None:
-        periods = tuple(float(v) for v in step_periods_s)
-        if len(periods) != n or not all(
-            math.isfinite(v)
-            and v > 0.0
-            and (v > ds or (step_double_supports_s is not None and v == ds))
-            for v, ds in zip(periods, supports, strict=False)
-        ):
+        durations = [float(v) for v in step_periods_s]
+        if len(durations) != n or not all(math.isfinite(v) for v in durations):
             raise InputError(
-                f"step_periods_s = {step_periods_s!r} is invalid: expected {n} finite durations "
-                f"> 0 and longer than each step's double support ({supports!r}; equal only for "
-                "a step without swing)"
+                f"step_periods_s = {step_periods_s!r} is invalid: expected {n} finite durations"
             )
-    durations = list(periods) if periods is not None else [gait.step_period_s] * n
-    if periods is None and not all(ds <= gait.step_period_s for ds in supports):
+    if not all(v > ds for v, ds in zip(durations, supports, strict=True)):
+        name = "step_periods_s" if step_periods_s is not None else "step_double_supports_s"
         raise InputError(
-            f"step_double_supports_s = {step_double_supports_s!r} is invalid: expected each "
-            f"<= step_period_s = {gait.step_period_s}"
+            f"{name} is invalid: each step must last longer than its double support "
+            f"(durations {durations!r}, double supports {supports!r})"
         )
     t0 = start_time_s + gait.initial_double_support_s
     # Steps before the first changed one keep the uniform plan's start times exactly.
@@ -350,8 +337,7 @@ def plan_from_footholds(
             phases.append(
                 SupportPhase(0.0, SupportPolygon.union_hull([feet[i - 1], feet[i]]), True)
             )
-        if ds < durations[i - 1]:
-            phases.append(SupportPhase(ds, feet[i], False))
+        phases.append(SupportPhase(ds, feet[i], False))
         segments.append(
             Segment(
                 kind="step",

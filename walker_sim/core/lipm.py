@@ -96,7 +96,7 @@ def cp_velocity_m_s(cp_m: ArrayOrFloat, zmp_m: ArrayOrFloat, omega_per_s: float)
 
 
 def cp_after(
-    cp_m: ArrayOrFloat, zmp_m: ArrayOrFloat, omega_per_s: float, duration_s: ArrayOrFloat
+    cp_m: ArrayOrFloat, zmp_m: ArrayOrFloat, omega_per_s: float, duration_s: float
 ) -> ArrayOrFloat:
     """ξ(t) = p + e^{ωt} (ξ_0 − p), eq. (7) (and the enhanced CP of eq. (10) for t > T_step)."""
     return zmp_m + np.exp(omega_per_s * duration_s) * (cp_m - zmp_m)

@@ -491,7 +491,7 @@ class WalkerRun:
                 row[6] = c3 - c2
             self.ticks_run = tick + 1
             tick += 1
-            if not np.all(np.isfinite(data.qpos)):
+            if not math.isfinite(float(data.qpos.sum())):  # a sum is finite iff every term is
                 self._event(t_s, "diverged", "non-finite simulator state", "error")
                 raise SimulationDiverged(
                     f"{self.scenario.name}: non-finite state at t = {t_s:.3f} s"

@@ -43,18 +43,23 @@ class FallDetector:
         self._pelvis = robot.pelvis_body_id
         self._torso = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, names.TORSO_BODY)
         self._geom_body = model.geom_bodyid.copy()
+        # Per geom: does it belong to a foot (a plain list: indexed per contact, every tick).
+        self._geom_on_foot = [int(b) in self._foot_bodies for b in model.geom_bodyid]
         self._model = model
         self._cos_max_tilt = math.cos(criteria.torso_tilt_max_rad)
 
     def check(self, data: mujoco.MjData, time_s: float) -> Fall | None:
-        for i in range(data.ncon):
-            contact = data.contact[i]
-            g1, g2 = contact.geom1, contact.geom2
-            if self._floor_geom not in (g1, g2):
+        floor, on_foot = self._floor_geom, self._geom_on_foot
+        # One array of (geom1, geom2) pairs: indexing data.contact[i] builds an object per contact.
+        for g1, g2 in data.contact.geom.tolist():
+            if g1 == floor:
+                other = g2
+            elif g2 == floor:
+                other = g1
+            else:
                 continue
-            other = g2 if g1 == self._floor_geom else g1
-            body = int(self._geom_body[other])
-            if body not in self._foot_bodies:
+            if not on_foot[other]:
+                body = int(self._geom_body[other])
                 body_name = mujoco.mj_id2name(self._model, mujoco.mjtObj.mjOBJ_BODY, body)
                 return Fall(time_s, f"{body_name} touched the ground")
         pelvis_z = float(data.xpos[self._pelvis, 2])

@@ -26,6 +26,7 @@ import numpy as np
 import pinocchio as pin
 from numpy.typing import NDArray
 
+from walker_sim.core import small_linalg
 from walker_sim.robot.walker import FREE_NQ, WalkerModel
 
 _LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
@@ -168,7 +169,7 @@ class KinematicEstimator:
         # Stance foot at rest: J_lin(base) v_base = -J_lin(rest) v_rest, LOCAL_WORLD_ALIGNED.
         jac = pin.computeFrameJacobian(model, pdata, q, anchor_frame, _LWA)
         rhs = -(jac[0:3, 3:] @ v[3:])
-        v[0:3] = np.linalg.solve(jac[0:3, 0:3], rhs)
+        v[0:3] = small_linalg.solve(jac[0:3, 0:3], rhs)
         pin.centerOfMass(model, pdata, q, v)
         est.com_m[:] = pdata.com[0]
         est.com_vel_m_s[:] = pdata.vcom[0]

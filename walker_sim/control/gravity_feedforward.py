@@ -19,6 +19,7 @@ import numpy as np
 import pinocchio as pin
 from numpy.typing import NDArray
 
+from walker_sim.core import small_linalg
 from walker_sim.robot.walker import WalkerModel
 
 _LOCAL = pin.ReferenceFrame.LOCAL
@@ -49,7 +50,7 @@ class GravityFeedforward:
         jacs = [pin.getFrameJacobian(model, data, self._frames[foot], _LOCAL) for foot in loaded]
         self._tau[:] = gravity[6:]
         if len(loaded) == 1:
-            wrench = np.linalg.solve(jacs[0][:, 0:6].T, gravity[0:6])
+            wrench = small_linalg.solve(jacs[0][:, 0:6].T, gravity[0:6])
             self._tau -= jacs[0][:, 6:].T @ wrench
             return self._tau
         alpha = load_share[0]
@@ -60,6 +61,6 @@ class GravityFeedforward:
         a[6, 8] = -alpha
         b = np.zeros(7)
         b[0:6] = gravity[0:6]
-        wrenches = np.linalg.lstsq(a, b, rcond=None)[0]
+        wrenches = small_linalg.lstsq_min_norm(a, b)
         self._tau -= jacs[0][:, 6:].T @ wrenches[0:6] + jacs[1][:, 6:].T @ wrenches[6:12]
         return self._tau

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import subprocess
 import sys
 import textwrap
@@ -122,3 +123,15 @@ def test_not_an_mcap_file(tmp_path: Path) -> None:
     path.write_bytes(b"hello world")
     with pytest.raises(LogFileError, match="not an MCAP file"):
         read_log(path)
+
+
+def test_floats_come_back_to_the_bit_and_none_is_allowed(tmp_path: Path) -> None:
+    values = [0.1 + 0.2, 1e-05, 2.5e-07, 1e16, -0.0, 5e-324, 1.7976931348623157e308, 1 / 3]
+    with Recorder(tmp_path / "f.mcap", {}) as rec:
+        rec.add_channel("/t", object_schema({"v": "array", "n": "null"}))
+        rec.log("/t", 0, {"v": values, "n": None})
+    with (tmp_path / "f.mcap").open("rb") as f:
+        messages = [m for _, c, m in make_reader(f).iter_messages() if c.topic == "/t"]
+    decoded = json.loads(messages[0].data)
+    assert [v.hex() for v in decoded["v"]] == [v.hex() for v in values]
+    assert decoded["n"] is None

@@ -35,7 +35,9 @@ def register(app: typer.Typer) -> None:
         json_path: Annotated[
             Path | None, typer.Option("--json", help="Also write the figures to this JSON file.")
         ] = None,
-        repeats: Annotated[int, typer.Option(help="Repetitions (the median is reported).")] = 3,
+        repeats: Annotated[
+            int, typer.Option(help="Repetitions (the median is reported; two may be disturbed).")
+        ] = 5,
         duration: Annotated[
             float | None, typer.Option(help="Simulated seconds per repetition (default: all).")
         ] = None,

@@ -8,22 +8,22 @@ import mujoco
 import pytest
 
 from walker_sim.robot import names
-from walker_sim.robot.walker import load_walker
+from walker_sim.robot.walker import WalkerModel, load_walker
 from walker_sim.sim.falls import FallCriteria, FallDetector
-from walker_sim.sim.scene import build_scene
+from walker_sim.sim.scene import Scene, build_scene
 
 CRITERIA = FallCriteria(pelvis_min_height_m=0.45, torso_tilt_max_rad=0.6)
 
 
 @pytest.fixture(scope="module")
-def setup() -> tuple[object, object, FallDetector]:
+def setup() -> tuple[WalkerModel, Scene, FallDetector]:
     robot = load_walker()
     scene = build_scene("rigid")
     return robot, scene, FallDetector(robot, scene.mj_model, scene.floor_geom_id, CRITERIA)
 
 
-def _standing(scene: object) -> mujoco.MjData:
-    model = scene.mj_model  # type: ignore[attr-defined]
+def _standing(scene: Scene) -> mujoco.MjData:
+    model = scene.mj_model
     data = mujoco.MjData(model)
     key = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_KEY, names.KEYFRAME_WALK_READY)
     mujoco.mj_resetDataKeyframe(model, data, key)
@@ -33,7 +33,7 @@ def _standing(scene: object) -> mujoco.MjData:
     return data
 
 
-def test_standing_on_the_feet_is_no_fall(setup: tuple[object, object, FallDetector]) -> None:
+def test_standing_on_the_feet_is_no_fall(setup: tuple[WalkerModel, Scene, FallDetector]) -> None:
     _, scene, detector = setup
     data = _standing(scene)
     assert data.ncon > 0  # the soles touch the floor
@@ -41,10 +41,10 @@ def test_standing_on_the_feet_is_no_fall(setup: tuple[object, object, FallDetect
 
 
 def test_a_body_other_than_a_foot_on_the_floor_is_named(
-    setup: tuple[object, object, FallDetector],
+    setup: tuple[WalkerModel, Scene, FallDetector],
 ) -> None:
     _, scene, detector = setup
-    model = scene.mj_model  # type: ignore[attr-defined]
+    model = scene.mj_model
     data = _standing(scene)
     # Lay the robot on its back at floor level: the pelvis and torso touch the floor.
     data.qpos[2] = 0.05
@@ -58,18 +58,15 @@ def test_a_body_other_than_a_foot_on_the_floor_is_named(
     body = fall.reason.removesuffix(" touched the ground")
     foot_bodies = {
         mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, b)
-        for b in (
-            int(model.geom_bodyid[g])
-            for g in scene.foot_geom_ids  # type: ignore[attr-defined]
-        )
+        for b in (int(model.geom_bodyid[g]) for g in scene.foot_geom_ids)
     }
     assert body not in foot_bodies
     assert mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, body) >= 0
 
 
-def test_low_pelvis_and_tilted_torso(setup: tuple[object, object, FallDetector]) -> None:
+def test_low_pelvis_and_tilted_torso(setup: tuple[WalkerModel, Scene, FallDetector]) -> None:
     robot, scene, _ = setup
-    model = scene.mj_model  # type: ignore[attr-defined]
+    model = scene.mj_model
     data = _standing(scene)
     # No floor geom (-1): only the height and tilt checks can fire.
     assert FallDetector(robot, model, -1, FallCriteria(0.45, 0.6)).check(data, 0.0) is None

@@ -64,19 +64,8 @@ def object_schema(fields: Mapping[str, str] | Sequence[str]) -> dict[str, Any]:
     }
 
 
-def _check_finite(message: Mapping[str, Any], topic: str) -> None:
-    # Fast path: a sum of floats is finite only if every term is (inf - inf is nan).
-    total = 0.0
-    try:
-        for value in message.values():
-            if isinstance(value, float):
-                total += value
-            elif isinstance(value, list | tuple):
-                total += math.fsum(v for v in value if isinstance(v, float))
-    except OverflowError:
-        total = math.inf
-    if math.isfinite(total):
-        return
+def _raise_on_non_finite(message: Mapping[str, Any], topic: str) -> None:
+    """SimulationDiverged naming the first NaN or infinite float of the message, if any."""
     for key, value in message.items():
         if isinstance(value, float) and not math.isfinite(value):
             raise SimulationDiverged(f"non-finite value {value} for {topic}.{key}")
@@ -91,12 +80,12 @@ def _json_bytes(message: Mapping[str, Any], topic: str) -> bytes:
 
     orjson writes floats in their shortest round-trip form, as ``json`` does, about 15 times
     faster (0.8 µs against 12 µs for a 15-field message here), and writes NaN and inf as
-    ``null``. A ``null`` in the output therefore sends the message through the check that names
-    the culprit (a field that is None on purpose passes it).
+    ``null``. Only a ``null`` in the output sends the message through the search that names the
+    culprit (a field that is None on purpose passes it).
     """
     data = orjson.dumps(message, option=orjson.OPT_SERIALIZE_NUMPY)
     if b"null" in data:
-        _check_finite(message, topic)
+        _raise_on_non_finite(message, topic)
     return data
 
 

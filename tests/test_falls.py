@@ -1,15 +1,19 @@
-"""Fall detection: a non-foot body on the floor, the pelvis too low, the torso too tilted."""
+"""Fall detection: a non-foot body on the floor, the pelvis too low, the torso too tilted, and a
+walk that ends while the robot is still falling."""
 
 from __future__ import annotations
 
 import math
 
 import mujoco
+import numpy as np
 import pytest
 
 from walker_sim.robot import names
 from walker_sim.robot.walker import WalkerModel, load_walker
-from walker_sim.sim.falls import FallCriteria, FallDetector
+from walker_sim.runner import run_scenario
+from walker_sim.scenario import LoadedScenario, parse_scenario
+from walker_sim.sim.falls import FallCriteria, FallDetector, cp_outside_feet_m
 from walker_sim.sim.scene import Scene, build_scene
 
 CRITERIA = FallCriteria(pelvis_min_height_m=0.45, torso_tilt_max_rad=0.6)
@@ -79,3 +83,59 @@ def test_low_pelvis_and_tilted_torso(setup: tuple[WalkerModel, Scene, FallDetect
     tilted = FallDetector(robot, model, -1, FallCriteria(0.0, 0.2)).check(data, 0.0)
     assert tilted is not None and "torso tilted 0.30" in tilted.reason
     assert FallDetector(robot, model, -1, FallCriteria(0.0, 0.4)).check(data, 0.0) is None
+
+
+def test_the_cp_outside_the_soles_on_the_ground(
+    setup: tuple[WalkerModel, Scene, FallDetector],
+) -> None:
+    robot, scene, _ = setup
+    data = _standing(scene)
+    soles = [data.site_xpos[foot.sole_site_id][0:2].copy() for foot in robot.feet]
+    half_length = float(robot.feet[0].sole_half_size_m[0])
+    loaded = np.array([200.0, 200.0])
+    mid = 0.5 * (soles[0] + soles[1])
+    assert cp_outside_feet_m(robot, data, mid, loaded) == 0.0
+    # 5 cm ahead of the front edge of both soles (they stand side by side, straight ahead).
+    front = max(soles[0][0], soles[1][0]) + half_length
+    ahead = np.array([front + 0.05, mid[1]])
+    assert cp_outside_feet_m(robot, data, ahead, loaded) == pytest.approx(0.05, abs=2e-3)
+    # Only the left foot carries weight: the point between the feet is outside it, by the
+    # distance to the left sole's inner edge.
+    inner_left = soles[0][1] - float(robot.feet[0].sole_half_size_m[1])
+    only_left = cp_outside_feet_m(robot, data, mid, np.array([200.0, 0.0]))
+    assert only_left == pytest.approx(inner_left - mid[1], abs=2e-3)
+    # Neither foot loaded (in the air): both soles count.
+    assert cp_outside_feet_m(robot, data, mid, np.zeros(2)) == 0.0
+
+
+# A forward push through the last step that the adjusted step does not absorb: the robot tips
+# forward so slowly that it is still on its feet when the 3 s final stand ends (it falls 6 ms
+# after the end when the stand is longer). The run must not call that a walk.
+_SLOW_FALL = """\
+model: walker
+seed: 7
+gait: {steps: 6, step_length_m: 0.25, step_width_m: 0.205, step_period_s: 1.2,
+       double_support_s: 0.36, initial_double_support_s: 1.2, final_stand_s: 3.0}
+controller:
+  sagittal: {law: ecps}
+  lateral: {law: ecps}
+  step_adjustment: {enabled: true}
+walker:
+  ground: {kind: rigid}
+pushes:
+  - {force_n: [50, 0, 0], duration_s: 0.59, start: {step: 6, phase: 0.15}, body: pelvis}
+expect: {fall: true}
+"""
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("check", [True, False])
+def test_a_walk_that_ends_while_falling_is_a_fall(check: bool) -> None:
+    text = _SLOW_FALL if check else _SLOW_FALL + "fall: {end_cp_outside_max_m: null}\n"
+    scenario = parse_scenario(text, "slow_fall.yaml", "slow_fall")
+    outcome, _ = run_scenario(LoadedScenario(scenario, None, text), None)
+    if check:
+        assert outcome.fell and outcome.fall_time_s == pytest.approx(11.4, abs=1e-6)
+        assert outcome.fall_reason.startswith("still falling when the run ended: the CP is")
+    else:
+        assert not outcome.fell  # what the run said before the check: "walked"

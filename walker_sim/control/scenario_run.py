@@ -28,7 +28,7 @@ from walker_sim.scenario_convert import (
     push_force_world_n,
     push_start_time_s,
 )
-from walker_sim.sim.falls import Fall, FallCriteria, FallDetector
+from walker_sim.sim.falls import Fall, FallCriteria, FallDetector, cp_outside_feet_m
 from walker_sim.sim.ground import ground_preset
 from walker_sim.sim.pushes import PushApplier, ScheduledPush, resolve_body
 from walker_sim.sim.scene import Scene, build_scene
@@ -613,6 +613,23 @@ class WalkerRun:
                 _polygon_margin_m(c.polygon, out.zmp_desired_xy_m[0], out.zmp_desired_xy_m[1]),
             )
 
+    def _still_falling(self, max_outside_m: float) -> Fall | None:
+        """A fall at the end of the run if the walk ended with the true CP more than
+        ``max_outside_m`` outside the soles on the ground (the LIPM cannot stop it there: the run
+        only ended before the fall did)."""
+        truth = self.truth.update(self.model, self.data)
+        outside = cp_outside_feet_m(self.robot, self.data, truth.cp_xy_m, truth.foot_force_z_n)
+        if outside <= max_outside_m:
+            return None
+        end_s = self.ticks_run * self.control_period_s
+        fall = Fall(
+            end_s,
+            f"still falling when the run ended: the CP is {outside:.3f} m outside the feet on "
+            f"the ground, beyond {max_outside_m:.3f} m",
+        )
+        self._event(end_s, "fall", fall.reason, "error")
+        return fall
+
     def _outcome(self, fall: Fall | None, ik_error: IKError | None, t_s: float) -> RunOutcome:
         mon = self.monitor
         n = max(mon.samples, 1)
@@ -630,6 +647,10 @@ class WalkerRun:
             "zmp_saturated_time_s": mon.saturated_ticks * MONITOR_PERIOD_S,
             "min_zmp_margin_m": mon.min_margin if math.isfinite(mon.min_margin) else 0.0,
         }
+        end_check = self.scenario.fall.end_cp_outside_max_m
+        finished = self.ticks_run >= self.n_ticks
+        if fall is None and ik_error is None and end_check is not None and finished:
+            fall = self._still_falling(end_check)
         fell = fall is not None or ik_error is not None
         reason = (
             fall.reason if fall is not None else (f"IK failure: {ik_error}" if ik_error else "")

@@ -8,6 +8,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+from walker_sim.core.zmp import SupportPolygon, foot_rectangle_xy_m
 from walker_sim.robot import names
 from walker_sim.robot.walker import WalkerModel
 
@@ -76,3 +77,32 @@ class FallDetector:
                 f"torso tilted {tilt:.3f} rad, beyond {self._criteria.torso_tilt_max_rad:.3f} rad",
             )
         return None
+
+
+def cp_outside_feet_m(
+    robot: WalkerModel,
+    data: mujoco.MjData,
+    cp_xy_m: np.ndarray,
+    foot_force_z_n: np.ndarray,
+    min_force_n: float = 1.0,
+) -> float:
+    """How far [m] the capture point ``cp_xy_m`` lies outside the soles on the ground (0 inside).
+
+    The support is the convex hull of the whole sole rectangles (no margin) of the feet carrying
+    more than ``min_force_n`` (both feet when neither does), placed where MuJoCo has them. A CP
+    outside it runs away as e^{wt} whatever the ankles do (the LIPM): the robot is falling, even if
+    it has not fallen yet."""
+    loaded = [i for i in range(len(robot.feet)) if foot_force_z_n[i] > min_force_n]
+    rectangles = []
+    for i in loaded or range(len(robot.feet)):
+        foot = robot.feet[i]
+        frame = data.site_xmat[foot.sole_site_id]
+        yaw = math.atan2(float(frame[3]), float(frame[0]))  # world heading of the sole's x axis
+        length, width = 2.0 * foot.sole_half_size_m
+        rectangles.append(
+            foot_rectangle_xy_m(data.site_xpos[foot.sole_site_id][0:2], length, width, yaw)
+        )
+    polygon = SupportPolygon.from_vertices(np.vstack(rectangles))
+    x, y = float(cp_xy_m[0]), float(cp_xy_m[1])
+    px, py = polygon.project_point(x, y)
+    return math.hypot(x - px, y - py)

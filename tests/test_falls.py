@@ -85,27 +85,22 @@ def test_low_pelvis_and_tilted_torso(setup: tuple[WalkerModel, Scene, FallDetect
     assert FallDetector(robot, model, -1, FallCriteria(0.0, 0.4)).check(data, 0.0) is None
 
 
-def test_the_cp_outside_the_soles_on_the_ground(
+def test_the_cp_outside_both_soles(
     setup: tuple[WalkerModel, Scene, FallDetector],
 ) -> None:
     robot, scene, _ = setup
     data = _standing(scene)
     soles = [data.site_xpos[foot.sole_site_id][0:2].copy() for foot in robot.feet]
-    half_length = float(robot.feet[0].sole_half_size_m[0])
-    loaded = np.array([200.0, 200.0])
+    half_length, half_width = (float(v) for v in robot.feet[0].sole_half_size_m)
     mid = 0.5 * (soles[0] + soles[1])
-    assert cp_outside_feet_m(robot, data, mid, loaded) == 0.0
+    assert cp_outside_feet_m(robot, data, mid) == 0.0
     # 5 cm ahead of the front edge of both soles (they stand side by side, straight ahead).
     front = max(soles[0][0], soles[1][0]) + half_length
     ahead = np.array([front + 0.05, mid[1]])
-    assert cp_outside_feet_m(robot, data, ahead, loaded) == pytest.approx(0.05, abs=2e-3)
-    # Only the left foot carries weight: the point between the feet is outside it, by the
-    # distance to the left sole's inner edge.
-    inner_left = soles[0][1] - float(robot.feet[0].sole_half_size_m[1])
-    only_left = cp_outside_feet_m(robot, data, mid, np.array([200.0, 0.0]))
-    assert only_left == pytest.approx(inner_left - mid[1], abs=2e-3)
-    # Neither foot loaded (in the air): both soles count.
-    assert cp_outside_feet_m(robot, data, mid, np.zeros(2)) == 0.0
+    assert cp_outside_feet_m(robot, data, ahead) == pytest.approx(0.05, abs=2e-3)
+    # 3 cm beyond the left sole's outer edge.
+    outer_left = np.array([soles[0][0], soles[0][1] + half_width + 0.03])
+    assert cp_outside_feet_m(robot, data, outer_left) == pytest.approx(0.03, abs=2e-3)
 
 
 # A forward push through the last step that the adjusted step does not absorb: the robot tips
@@ -139,3 +134,33 @@ def test_a_walk_that_ends_while_falling_is_a_fall(check: bool) -> None:
         assert outcome.fall_reason.startswith("still falling when the run ended: the CP is")
     else:
         assert not outcome.fell  # what the run said before the check: "walked"
+
+
+# A seeded random push (158 N, 0.1 s) at mid swing of the last step, CPT, stepping on: the last
+# step lands wide and the robot rocks from foot to foot for the whole final stand, one foot
+# unloaded at a time, its CP between the feet. Rocking is not falling.
+_ROCKING = """\
+model: walker
+seed: 7
+gait: {steps: 6, step_length_m: 0.25, step_width_m: 0.205, step_period_s: 1.2,
+       double_support_s: 0.36, initial_double_support_s: 1.2, final_stand_s: 3.0}
+controller:
+  sagittal: {law: cpt}
+  lateral: {law: cpt}
+  step_adjustment: {enabled: true}
+walker:
+  ground: {kind: rigid}
+pushes:
+  - {force_n: [158, 0, 0], duration_s: 0.1, start: {step: 6, phase: 0.5}, body: pelvis,
+     random_direction: true}
+expect: {fall: false}
+"""
+
+
+@pytest.mark.slow
+def test_a_walk_that_rocks_on_its_feet_is_not_a_fall() -> None:
+    scenario = parse_scenario(_ROCKING, "rocking.yaml", "rocking")
+    outcome, _ = run_scenario(LoadedScenario(scenario, None, _ROCKING), None)
+    liftoffs = [e for e in outcome.events if "liftoff" in e and float(e.split()[0]) > 9.0]
+    assert len(liftoffs) >= 3  # still rocking in the final stand (from 8.37 s)
+    assert not outcome.fell, outcome.fall_reason

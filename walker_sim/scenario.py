@@ -256,7 +256,7 @@ class FallConfig(StrictModel):
     torso_tilt_max_rad: Annotated[float, Field(gt=0.0, le=math.pi, allow_inf_nan=False)] = 0.6
     final_position_tolerance_m: PositiveFloat = 0.05
     end_cp_outside_max_m: NonNegativeFloat | None = 0.02
-    """Walker: a walk that ends with the true CP farther than this outside the soles on the ground
+    """Walker: a walk that ends with the true CP farther than this outside both soles
     is still falling, and counts as a fall at the end of the run (null: not checked)."""
 
 

@@ -615,17 +615,17 @@ class WalkerRun:
 
     def _still_falling(self, max_outside_m: float) -> Fall | None:
         """A fall at the end of the run if the walk ended with the true CP more than
-        ``max_outside_m`` outside the soles on the ground (the LIPM cannot stop it there: the run
-        only ended before the fall did)."""
+        ``max_outside_m`` outside both soles (the LIPM cannot stop it there: the run only ended
+        before the fall did)."""
         truth = self.truth.update(self.model, self.data)
-        outside = cp_outside_feet_m(self.robot, self.data, truth.cp_xy_m, truth.foot_force_z_n)
+        outside = cp_outside_feet_m(self.robot, self.data, truth.cp_xy_m)
         if outside <= max_outside_m:
             return None
         end_s = self.ticks_run * self.control_period_s
         fall = Fall(
             end_s,
-            f"still falling when the run ended: the CP is {outside:.3f} m outside the feet on "
-            f"the ground, beyond {max_outside_m:.3f} m",
+            f"still falling when the run ended: the CP is {outside:.3f} m outside the feet, "
+            f"beyond {max_outside_m:.3f} m",
         )
         self._event(end_s, "fall", fall.reason, "error")
         return fall

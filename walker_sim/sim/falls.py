@@ -79,23 +79,16 @@ class FallDetector:
         return None
 
 
-def cp_outside_feet_m(
-    robot: WalkerModel,
-    data: mujoco.MjData,
-    cp_xy_m: np.ndarray,
-    foot_force_z_n: np.ndarray,
-    min_force_n: float = 1.0,
-) -> float:
-    """How far [m] the capture point ``cp_xy_m`` lies outside the soles on the ground (0 inside).
+def cp_outside_feet_m(robot: WalkerModel, data: mujoco.MjData, cp_xy_m: np.ndarray) -> float:
+    """How far [m] the capture point ``cp_xy_m`` lies outside both feet (0 inside).
 
-    The support is the convex hull of the whole sole rectangles (no margin) of the feet carrying
-    more than ``min_force_n`` (both feet when neither does), placed where MuJoCo has them. A CP
-    outside it runs away as e^{wt} whatever the ankles do (the LIPM): the robot is falling, even if
-    it has not fallen yet."""
-    loaded = [i for i in range(len(robot.feet)) if foot_force_z_n[i] > min_force_n]
+    The support is the convex hull of the two whole sole rectangles (no margin), placed where
+    MuJoCo has them. A CP outside it runs away as e^{wt} whatever the ankles do (the LIPM): the
+    robot is falling, even if it has not fallen yet. Both feet count whether or not they carry
+    weight: a robot rocking from foot to foot with its CP between them (seen after a wide last
+    step) unloads one foot at a time, and is not falling."""
     rectangles = []
-    for i in loaded or range(len(robot.feet)):
-        foot = robot.feet[i]
+    for foot in robot.feet:
         frame = data.site_xmat[foot.sole_site_id]
         yaw = math.atan2(float(frame[3]), float(frame[0]))  # world heading of the sole's x axis
         length, width = 2.0 * foot.sole_half_size_m

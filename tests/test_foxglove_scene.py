@@ -24,11 +24,10 @@ from walker_sim.logs.foxglove_scene import (
     SceneLogger,
     arrow_quat_xyzw,
     push_arrows,
-    sole_footprint_xy_m,
 )
 from walker_sim.logs.recorder import Recorder
 from walker_sim.robot import names
-from walker_sim.robot.walker import load_walker
+from walker_sim.robot.walker import load_walker, sole_footprint_xy_m
 from walker_sim.sim.scene import build_scene
 
 # -- a minimal protobuf decoder ------------------------------------------------------------------

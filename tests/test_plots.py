@@ -163,9 +163,9 @@ def walker_log(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """0.3 s of the real Walker standing in the scene, logged as a full-body run would."""
     import mujoco
 
-    from walker_sim.logs.foxglove_scene import Markers, SceneLogger, sole_footprint_xy_m
+    from walker_sim.logs.foxglove_scene import Markers, SceneLogger
     from walker_sim.robot import names
-    from walker_sim.robot.walker import load_walker
+    from walker_sim.robot.walker import load_walker, sole_footprint_xy_m
     from walker_sim.sim.scene import build_scene
 
     robot = load_walker()

@@ -16,10 +16,10 @@ from walker_sim.control.walking import WalkingController, WalkingParams, initial
 from walker_sim.core.footsteps import Foothold, FootstepPlan, default_footholds, plan_from_footholds
 from walker_sim.core.lipm import lipm_omega_per_s
 from walker_sim.errors import IKError, SimulationDiverged
-from walker_sim.logs.foxglove_scene import Markers, SceneLogger, push_arrows, sole_footprint_xy_m
+from walker_sim.logs.foxglove_scene import Markers, SceneLogger, push_arrows
 from walker_sim.logs.recorder import Recorder, object_schema, seconds_to_ns
 from walker_sim.robot import names
-from walker_sim.robot.walker import WalkerModel, load_walker
+from walker_sim.robot.walker import WalkerModel, load_walker, sole_footprint_xy_m
 from walker_sim.runner import RunOutcome
 from walker_sim.scenario import LoadedScenario, Scenario, StepAdjustmentConfig
 from walker_sim.scenario_convert import (

@@ -35,7 +35,6 @@ from walker_sim.plots import palette
 
 if TYPE_CHECKING:
     from walker_sim.logs.recorder import Recorder
-    from walker_sim.robot.walker import FootModel
     from walker_sim.sim.pushes import ScheduledPush
 
 SCENE_TOPIC = "/scene"
@@ -74,7 +73,7 @@ class Markers:
         zmp_measured_xy_m: ZMP measured from the foot force/torque sensors (2,).
         support_polygon_xy_m: support polygon vertices in order (n, 2); (0, 2) when there is none.
         footprints: sole rectangles, each (4, 2) corners in order (e.g. both feet, from
-            :func:`sole_footprint_xy_m`).
+            :func:`walker_sim.robot.walker.sole_footprint_xy_m`).
         pushes: active pushes, each (application point (3,), force [N] (3,)), both in the world.
         ground_z_m: height at which ground-level markers (CP, ZMP, polygon, footprints) are drawn.
     """
@@ -100,15 +99,6 @@ _MARKER_ARRAYS = (
     "zmp_measured_xy_m",
     "support_polygon_xy_m",
 )
-
-
-def sole_footprint_xy_m(data: mujoco.MjData, foot: FootModel) -> FloatArray:
-    """The sole rectangle of `foot` in the world ground plane (4, 2), corners counter-clockwise."""
-    centre = data.site_xpos[foot.sole_site_id]
-    rot = data.site_xmat[foot.sole_site_id].reshape(3, 3)
-    hx, hy = float(foot.sole_half_size_m[0]), float(foot.sole_half_size_m[1])
-    local = np.array([[hx, hy], [-hx, hy], [-hx, -hy], [hx, -hy]])
-    return centre[:2] + local @ rot[:2, :2].T
 
 
 def push_arrows(

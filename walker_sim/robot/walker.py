@@ -53,6 +53,16 @@ class FootModel:
     com_in_sole_m: np.ndarray  # foot CoM in the sole frame [m], shape (3,)
 
 
+def sole_footprint_xy_m(data: mujoco.MjData, foot: FootModel) -> np.ndarray:
+    """The sole rectangle of `foot` where MuJoCo has it, projected on the world ground plane
+    (4, 2) [m], corners counter-clockwise."""
+    centre = data.site_xpos[foot.sole_site_id]
+    rot = data.site_xmat[foot.sole_site_id].reshape(3, 3)
+    hx, hy = float(foot.sole_half_size_m[0]), float(foot.sole_half_size_m[1])
+    local = np.array([[hx, hy], [-hx, hy], [-hx, -hy], [hx, -hy]])
+    return centre[:2] + local @ rot[:2, :2].T
+
+
 @dataclass(frozen=True, eq=False)
 class WalkerModel:
     """The Walker loaded into MuJoCo and Pinocchio from ``mjcf_path``.

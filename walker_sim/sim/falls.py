@@ -8,9 +8,9 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from walker_sim.core.zmp import SupportPolygon, foot_rectangle_xy_m
+from walker_sim.core.zmp import SupportPolygon
 from walker_sim.robot import names
-from walker_sim.robot.walker import WalkerModel
+from walker_sim.robot.walker import WalkerModel, sole_footprint_xy_m
 
 
 @dataclass(frozen=True)
@@ -87,15 +87,8 @@ def cp_outside_feet_m(robot: WalkerModel, data: mujoco.MjData, cp_xy_m: np.ndarr
     robot is falling, even if it has not fallen yet. Both feet count whether or not they carry
     weight: a robot rocking from foot to foot with its CP between them (seen after a wide last
     step) unloads one foot at a time, and is not falling."""
-    rectangles = []
-    for foot in robot.feet:
-        frame = data.site_xmat[foot.sole_site_id]
-        yaw = math.atan2(float(frame[3]), float(frame[0]))  # world heading of the sole's x axis
-        length, width = 2.0 * foot.sole_half_size_m
-        rectangles.append(
-            foot_rectangle_xy_m(data.site_xpos[foot.sole_site_id][0:2], length, width, yaw)
-        )
-    polygon = SupportPolygon.from_vertices(np.vstack(rectangles))
+    soles = [sole_footprint_xy_m(data, foot) for foot in robot.feet]
+    polygon = SupportPolygon.from_vertices(np.vstack(soles))
     x, y = float(cp_xy_m[0]), float(cp_xy_m[1])
     px, py = polygon.project_point(x, y)
     return math.hypot(x - px, y - py)

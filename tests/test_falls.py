@@ -103,24 +103,34 @@ def test_the_cp_outside_both_soles(
     assert cp_outside_feet_m(robot, data, outer_left) == pytest.approx(0.03, abs=2e-3)
 
 
+def _last_step_push(law: str, push: str, fall: bool) -> str:
+    """The 6-step rigid walk with stepping on, under ``law`` on both axes, pushed by ``push``
+    (``fall``: its expectation)."""
+    return f"""\
+model: walker
+seed: 7
+gait: {{steps: 6, step_length_m: 0.25, step_width_m: 0.205, step_period_s: 1.2,
+       double_support_s: 0.36, initial_double_support_s: 1.2, final_stand_s: 3.0}}
+controller:
+  sagittal: {{law: {law}}}
+  lateral: {{law: {law}}}
+  step_adjustment: {{enabled: true}}
+walker:
+  ground: {{kind: rigid}}
+pushes:
+  - {push}
+expect: {{fall: {str(fall).lower()}}}
+"""
+
+
 # A forward push through the last step that the adjusted step does not absorb: the robot tips
 # forward so slowly that it is still on its feet when the 3 s final stand ends (it falls 6 ms
 # after the end when the stand is longer). The run must not call that a walk.
-_SLOW_FALL = """\
-model: walker
-seed: 7
-gait: {steps: 6, step_length_m: 0.25, step_width_m: 0.205, step_period_s: 1.2,
-       double_support_s: 0.36, initial_double_support_s: 1.2, final_stand_s: 3.0}
-controller:
-  sagittal: {law: ecps}
-  lateral: {law: ecps}
-  step_adjustment: {enabled: true}
-walker:
-  ground: {kind: rigid}
-pushes:
-  - {force_n: [50, 0, 0], duration_s: 0.59, start: {step: 6, phase: 0.15}, body: pelvis}
-expect: {fall: true}
-"""
+_SLOW_FALL = _last_step_push(
+    "ecps",
+    "{force_n: [50, 0, 0], duration_s: 0.59, start: {step: 6, phase: 0.15}, body: pelvis}",
+    fall=True,
+)
 
 
 @pytest.mark.slow
@@ -139,22 +149,12 @@ def test_a_walk_that_ends_while_falling_is_a_fall(check: bool) -> None:
 # A seeded random push (158 N, 0.1 s) at mid swing of the last step, CPT, stepping on: the last
 # step lands wide and the robot rocks from foot to foot for the whole final stand, one foot
 # unloaded at a time, its CP between the feet. Rocking is not falling.
-_ROCKING = """\
-model: walker
-seed: 7
-gait: {steps: 6, step_length_m: 0.25, step_width_m: 0.205, step_period_s: 1.2,
-       double_support_s: 0.36, initial_double_support_s: 1.2, final_stand_s: 3.0}
-controller:
-  sagittal: {law: cpt}
-  lateral: {law: cpt}
-  step_adjustment: {enabled: true}
-walker:
-  ground: {kind: rigid}
-pushes:
-  - {force_n: [158, 0, 0], duration_s: 0.1, start: {step: 6, phase: 0.5}, body: pelvis,
-     random_direction: true}
-expect: {fall: false}
-"""
+_ROCKING = _last_step_push(
+    "cpt",
+    "{force_n: [158, 0, 0], duration_s: 0.1, start: {step: 6, phase: 0.5}, body: pelvis,\n"
+    "     random_direction: true}",
+    fall=False,
+)
 
 
 @pytest.mark.slow

@@ -123,3 +123,24 @@ def test_same_scenario_gives_the_same_log_bit_for_bit(tmp_path: Path) -> None:
     assert (tmp_path / "a.mcap").read_bytes() == (tmp_path / "b.mcap").read_bytes()
     pushes = [e for e in outcome_a.events if "push_start" in e]
     assert len(pushes) == 1 and "impulse 2.24 N s" in pushes[0]
+
+
+def test_saturated_time_is_counted_in_metric_samples_of_the_control_period() -> None:
+    """Above 10 ms the metrics are sampled every tick: a saturated sample counts one period.
+    (A push makes the desired ZMP leave the feet; the verdict does not matter here.)"""
+    from walker_sim.control.scenario_run import prepare_walker_run
+
+    text = """\
+model: walker
+gait: {steps: 1, step_period_s: 1.2, double_support_s: 0.36, initial_double_support_s: 0.6,
+       final_stand_s: 0.4}
+walker: {control_period_s: 0.02}
+pushes: [{force_n: [120, 0, 0], duration_s: 0.2, start: {step: 1, phase: 0.3}}]
+expect: {fall: true}
+"""
+    scenario = parse_scenario(text, "slow_control.yaml", "slow_control")
+    run = prepare_walker_run(LoadedScenario(scenario, None, text))
+    outcome = run.run(None)
+    assert run.monitor_every == 1 and run.monitor.saturated_ticks > 0
+    saturated_s = outcome.metrics["zmp_saturated_time_s"]
+    assert saturated_s == pytest.approx(run.monitor.saturated_ticks * 0.02)

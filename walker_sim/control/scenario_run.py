@@ -222,6 +222,8 @@ class WalkerRun:
         self.n_ticks = round(self.plan.duration_s / cfg.control_period_s)
         self.log_every = max(1, round(1.0 / (scenario.log.rate_hz * cfg.control_period_s)))
         self.monitor_every = max(1, round(MONITOR_PERIOD_S / cfg.control_period_s))
+        # The metrics' sample period: 10 ms, or the control period when that is longer.
+        self.monitor_period_s = self.monitor_every * cfg.control_period_s
         self.use_truth = cfg.state_source == "ground_truth"
         self._last_contact = [True, True]
         self._adjustments_reported = 0
@@ -644,7 +646,7 @@ class WalkerRun:
             "rms_cp_error_m": math.sqrt(mon.cp_error_sq_sum / n),
             "peak_zmp_adjustment_m": mon.zmp_adj_max,
             "rms_zmp_adjustment_m": math.sqrt(mon.zmp_adj_sq_sum / n),
-            "zmp_saturated_time_s": mon.saturated_ticks * MONITOR_PERIOD_S,
+            "zmp_saturated_time_s": mon.saturated_ticks * self.monitor_period_s,
             "min_zmp_margin_m": mon.min_margin if math.isfinite(mon.min_margin) else 0.0,
         }
         end_check = self.scenario.fall.end_cp_outside_max_m

@@ -195,13 +195,16 @@ class WalkerConfig(StrictModel):
     """Robot MJCF; relative paths are taken from the scenario file's folder. None: shipped model."""
     physics_timestep_s: Annotated[float, Field(gt=1e-5, le=0.001, allow_inf_nan=False)] = 0.001
     control_period_s: Annotated[float, Field(gt=1e-5, le=0.02, allow_inf_nan=False)] = 0.001
+    """Control period: estimator, CP law, eq. (9) and the IK all run once per period, with the
+    physics stepped in between. Every shipped result is at 1 ms; longer periods run faster and
+    change outcomes (README, Speed)."""
     state_source: Literal["estimate", "ground_truth"] = "estimate"
     ik_solver: str = "osqp"
     gravity_feedforward: bool = True
+    """Add the static gravity torques / servo stiffness to the joint targets (removes the sag)."""
     double_support_zmp: Literal["linear", "step"] = "linear"
     """Reference ZMP in double support: moving linearly to the new foot (continuous double
     support), or jumping there at touchdown as in the paper's plan (`step`)."""
-    """Add the static gravity torques / servo stiffness to the joint targets (removes the sag)."""
     ground: GroundConfig = GroundConfig()
 
     @model_validator(mode="after")

@@ -38,6 +38,7 @@ def test_short_bench_writes_every_figure(tmp_path: Path) -> None:
     ):
         assert _positive_finite(payload[key]), (key, payload[key])
     assert payload["ticks"] == 300
+    assert payload["ik_every_ticks"] == 1  # the benchmark's default: the IK every tick
     # b/a and c/a are tick rates over bare MuJoCo's (the definition), not time ratios.
     bare = payload["bare_ticks_per_s"]
     assert payload["ratio_full_vs_bare"] == pytest.approx(payload["full_ticks_per_s"] / bare)

@@ -103,6 +103,14 @@ def test_control_period_must_be_a_multiple_of_the_physics_timestep() -> None:
     )
 
 
+def test_ik_period_must_be_a_multiple_of_the_control_period() -> None:
+    text = MINIMAL + "walker:\n  control_period_s: 0.002\n  ik_period_s: 0.005\n"
+    assert _error(text) == (
+        "s.yaml:5:1: walker: ik_period_s (0.005) must be a whole multiple of "
+        "control_period_s (0.002); the ratio is 2.5"
+    )
+
+
 def test_unknown_metric_suggests_the_nearest() -> None:
     text = MINIMAL + "  metrics:\n    max_cp_eror_m: {max: 0.1}\n"
     assert _error(text).startswith(

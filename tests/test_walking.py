@@ -144,3 +144,50 @@ expect: {fall: true}
     assert run.monitor_every == 1 and run.monitor.saturated_ticks > 0
     saturated_s = outcome.metrics["zmp_saturated_time_s"]
     assert saturated_s == pytest.approx(run.monitor.saturated_ticks * 0.02)
+
+
+_ONE_STEP = """\
+model: walker
+gait: {steps: 1, step_period_s: 1.2, double_support_s: 0.36, initial_double_support_s: 0.6,
+       final_stand_s: 0.4}
+expect: {fall: false}
+"""
+
+
+@pytest.mark.parametrize("ik_period_s", [None, 0.004])
+def test_the_ik_runs_every_tick_unless_given_a_period(ik_period_s: float | None) -> None:
+    """By default one IK solve per tick; with ik_period_s one per period, and the joint targets
+    on a straight line from one solve's answer to the next in between."""
+    from walker_sim.control.scenario_run import prepare_walker_run
+
+    text = _ONE_STEP
+    if ik_period_s is not None:
+        text += f"walker: {{ik_period_s: {ik_period_s}}}\n"
+    scenario = parse_scenario(text, "one_step.yaml", "one_step")
+    run = prepare_walker_run(LoadedScenario(scenario, None, text))
+    controller = run.controller
+    targets = []
+    tick = controller.tick
+
+    def recording_tick(time_s, est):
+        q = tick(time_s, est)
+        targets.append(q.copy())
+        return q
+
+    controller.tick = recording_tick  # type: ignore[method-assign]
+    outcome = run.run(None)
+    assert not outcome.fell
+    every = 1 if ik_period_s is None else 4
+    assert controller.ik_solves == -(-run.ticks_run // every)
+    if every > 1:
+        q = np.array(targets)
+        # Within each hold the targets step by the same amount each tick.
+        steps = np.diff(q, axis=0)
+        for start in range(every, len(q) - every, every):  # the solves are at 0, 4, 8, ...
+            hold = steps[start : start + every - 1]
+            assert np.allclose(hold, hold[0], atol=1e-12)
+            # ... and those steps add up to the move from the last answer to this one (a hold
+            # that kept the targets still and then jumped would not).
+            moved = q[start + every - 1] - q[start - 1]
+            assert np.allclose(moved, every * hold[0], atol=1e-9)
+        assert np.abs(steps).max() > 1e-4

@@ -198,6 +198,10 @@ class WalkerConfig(StrictModel):
     """Control period: estimator, CP law, eq. (9) and the IK all run once per period, with the
     physics stepped in between. Every shipped result is at 1 ms; longer periods run faster and
     change outcomes (README, Speed)."""
+    ik_period_s: Annotated[float, Field(gt=1e-5, le=0.02, allow_inf_nan=False)] | None = None
+    """Whole-body IK (and gravity feedforward) period, a whole multiple of control_period_s;
+    the joint targets move linearly between solves. None: every control period, which is what
+    every shipped result uses; longer periods run faster and change outcomes (README, Speed)."""
     state_source: Literal["estimate", "ground_truth"] = "estimate"
     ik_solver: str = "osqp"
     gravity_feedforward: bool = True
@@ -215,7 +219,21 @@ class WalkerConfig(StrictModel):
                 f"control_period_s ({self.control_period_s}) must be a whole multiple of "
                 f"physics_timestep_s ({self.physics_timestep_s}); the ratio is {ratio:.6g}"
             )
+        if self.ik_period_s is not None:
+            ratio = self.ik_period_s / self.control_period_s
+            if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
+                raise ValueError(
+                    f"ik_period_s ({self.ik_period_s}) must be a whole multiple of "
+                    f"control_period_s ({self.control_period_s}); the ratio is {ratio:.6g}"
+                )
         return self
+
+    @property
+    def ik_every_ticks(self) -> int:
+        """Control periods per IK solve."""
+        if self.ik_period_s is None:
+            return 1
+        return round(self.ik_period_s / self.control_period_s)
 
 
 class PushStart(StrictModel):

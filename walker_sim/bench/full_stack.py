@@ -50,6 +50,8 @@ class StackBench:
     """Control ticks per repetition (each ``physics_steps_per_tick`` MuJoCo steps)."""
     physics_steps_per_tick: int
     control_period_s: float
+    ik_every_ticks: int
+    """Control ticks per IK solve (1: the IK every tick, the default of every scenario)."""
     bare_s: tuple[float, ...]
     full_s: tuple[float, ...]
     logged_s: tuple[float, ...]
@@ -97,6 +99,7 @@ class StackBench:
             "simulated_s": self.simulated_s,
             "ticks": self.ticks,
             "physics_steps_per_tick": self.physics_steps_per_tick,
+            "ik_every_ticks": self.ik_every_ticks,
             "repeats": len(self.full_s),
             "bare_s": list(self.bare_s),
             "full_s": list(self.full_s),
@@ -218,6 +221,7 @@ def bench_full_stack(
         ticks=ticks,
         physics_steps_per_tick=substeps,
         control_period_s=cfg.control_period_s,
+        ik_every_ticks=cfg.ik_every_ticks,
         bare_s=tuple(bare),
         full_s=tuple(full),
         logged_s=tuple(logged),

@@ -82,6 +82,7 @@ def register(app: typer.Typer) -> None:
             f"{result.simulated_s:.3f} s simulated, {result.ticks} ticks of "
             f"{result.control_period_s * 1e3:g} ms, "
             f"{result.physics_steps_per_tick} physics step(s) per tick"
+            + ("" if result.ik_every_ticks == 1 else f", IK every {result.ik_every_ticks} ticks")
         )
         for column in ("", "ticks/s", "µs/tick", "rate / bare"):
             table.add_column(column, justify="right" if column else "left")

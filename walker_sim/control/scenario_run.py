@@ -188,6 +188,7 @@ class WalkerRun:
             step_adjustment=step_adjustment_params(
                 scenario.controller.step_adjustment, scenario.controller.touchdown_replan_m
             ),
+            ik_every_ticks=cfg.ik_every_ticks,
         )
         self.controller = WalkingController(
             robot, self.plan, self.params, initial_q_pin(robot, qpos0)

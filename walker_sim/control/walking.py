@@ -59,6 +59,9 @@ class WalkingParams:
     pelvis_cost: float = 10.0
     posture_cost: float = 1e-2
     step_adjustment: StepAdjustmentParams | None = None  # None: the paper's fixed footsteps
+    # The IK (and the gravity feedforward) every this many control periods, the joint targets
+    # interpolated linearly in between; 1, the default, is every tick.
+    ik_every_ticks: int = 1
 
 
 def _yaw_rotation(yaw_rad: float) -> NDArray[np.float64]:
@@ -114,7 +117,7 @@ class WalkingController:
         self.ik, tasks = make_walker_ik(
             robot,
             q_initial_pin,
-            WalkerIKParams(dt_s=params.control_period_s),
+            WalkerIKParams(dt_s=params.control_period_s * params.ik_every_ticks),
             IntegrationMode.REFERENCE,
             solver=params.ik_solver,
         )
@@ -137,6 +140,13 @@ class WalkingController:
         self._foot_rotation = [np.eye(3), np.eye(3)]
         self._zero6 = np.zeros(6)
         self.q_joints_target = np.zeros(robot.n_joints)
+        if params.ik_every_ticks < 1:
+            raise InputError(f"ik_every_ticks must be >= 1, got {params.ik_every_ticks}")
+        # With ik_every_ticks > 1: the last two IK targets and the ticks left until the next IK.
+        self._q_from = np.zeros(robot.n_joints)
+        self._q_to = np.zeros(robot.n_joints)
+        self._ik_ticks_left = 0
+        self.ik_solves = 0
         self.gravity = GravityFeedforward(robot) if params.gravity_feedforward else None
         # Seconds spent this tick in: gait reference, CP law + projection + eq. (9), IK
         # kinematics, IK QP assembly + solve (filled only when `timed` is set).
@@ -251,24 +261,48 @@ class WalkingController:
                 task.set_target_pose(self._foot_position, rotation, self._zero6)
 
         t2 = time.perf_counter() if self.timed else 0.0
-        q = self.ik.step(time_s=time_s)
-        self.q_joints_target[:] = q[FREE_NQ:]
-        if self.gravity is not None:
-            if sample.swing_foot >= 0:
-                share = (0.0, 1.0) if sample.swing_foot == 0 else (1.0, 0.0)
-            else:
-                share = self._load_share(sample, out.zmp_applied_xy_m)
-            tau_g = self.gravity.torques(q, share)
-            self.q_joints_target += tau_g / self.gravity.stiffness_nm_per_rad
+        every = params.ik_every_ticks
+        solved = self._ik_ticks_left == 0
+        if solved:
+            self._solve_ik(time_s, sample, every)
+        self._ik_ticks_left -= 1
+        if every > 1:
+            # First-order hold between IK solves: the IK's answer is the pose one IK period on,
+            # as at every tick it is the pose one tick on.
+            fraction = (every - self._ik_ticks_left) / every
+            target = self.q_joints_target
+            np.subtract(self._q_to, self._q_from, out=target)
+            target *= fraction
+            target += self._q_from
         if self.timed:
             t3 = time.perf_counter()
             timing = self.ik.timing
-            solve = timing.assembly_s + timing.solve_s
+            solve = timing.assembly_s + timing.solve_s if solved else 0.0
             self.stage_s[0] = t1 - t0
             self.stage_s[1] = t2 - t1
             self.stage_s[3] = solve
             self.stage_s[2] = (t3 - t2) - solve  # kinematics, integration, gravity feedforward
         return self.q_joints_target
+
+    def _solve_ik(self, time_s: float, sample: GaitSample, every: int) -> None:
+        """One IK step and the gravity feedforward: into the joint targets (every tick), or as
+        the next target of the hold (every ``every`` ticks)."""
+        q = self.ik.step(time_s=time_s)
+        self.ik_solves += 1
+        target = self.q_joints_target if every == 1 else self._q_to
+        if every > 1:
+            self._q_from[:] = self._q_to
+        target[:] = q[FREE_NQ:]
+        if self.gravity is not None:
+            if sample.swing_foot >= 0:
+                share = (0.0, 1.0) if sample.swing_foot == 0 else (1.0, 0.0)
+            else:
+                share = self._load_share(sample, self.output.zmp_applied_xy_m)
+            tau_g = self.gravity.torques(q, share)
+            target += tau_g / self.gravity.stiffness_nm_per_rad
+        if every > 1 and self.ik_solves == 1:
+            self._q_from[:] = target  # nothing to hold from before the first solve
+        self._ik_ticks_left = every
 
     def _sample_reference(self, time_s: float) -> GaitSample:
         """The gait reference at `time_s`, with the continuous-DS CP, ZMP and CoM when used."""

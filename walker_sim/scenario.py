@@ -213,19 +213,13 @@ class WalkerConfig(StrictModel):
 
     @model_validator(mode="after")
     def _period_ratio(self) -> WalkerConfig:
-        ratio = self.control_period_s / self.physics_timestep_s
-        if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
-            raise ValueError(
-                f"control_period_s ({self.control_period_s}) must be a whole multiple of "
-                f"physics_timestep_s ({self.physics_timestep_s}); the ratio is {ratio:.6g}"
-            )
+        _whole_multiple(
+            "control_period_s", self.control_period_s, "physics_timestep_s", self.physics_timestep_s
+        )
         if self.ik_period_s is not None:
-            ratio = self.ik_period_s / self.control_period_s
-            if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
-                raise ValueError(
-                    f"ik_period_s ({self.ik_period_s}) must be a whole multiple of "
-                    f"control_period_s ({self.control_period_s}); the ratio is {ratio:.6g}"
-                )
+            _whole_multiple(
+                "ik_period_s", self.ik_period_s, "control_period_s", self.control_period_s
+            )
         return self
 
     @property
@@ -234,6 +228,16 @@ class WalkerConfig(StrictModel):
         if self.ik_period_s is None:
             return 1
         return round(self.ik_period_s / self.control_period_s)
+
+
+def _whole_multiple(name: str, value_s: float, unit_name: str, unit_s: float) -> None:
+    """Raise ValueError unless ``value_s`` is a whole multiple (>= 1) of ``unit_s``."""
+    ratio = value_s / unit_s
+    if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
+        raise ValueError(
+            f"{name} ({value_s}) must be a whole multiple of {unit_name} ({unit_s}); "
+            f"the ratio is {ratio:.6g}"
+        )
 
 
 class PushStart(StrictModel):

@@ -264,7 +264,7 @@ class WalkingController:
         every = params.ik_every_ticks
         solved = self._ik_ticks_left == 0
         if solved:
-            self._solve_ik(time_s, sample, every)
+            self._solve_ik(time_s, sample)
         self._ik_ticks_left -= 1
         if every > 1:
             # First-order hold between IK solves: the IK's answer is the pose one IK period on,
@@ -284,14 +284,16 @@ class WalkingController:
             self.stage_s[2] = (t3 - t2) - solve  # kinematics, integration, gravity feedforward
         return self.q_joints_target
 
-    def _solve_ik(self, time_s: float, sample: GaitSample, every: int) -> None:
-        """One IK step and the gravity feedforward: into the joint targets (every tick), or as
-        the next target of the hold (every ``every`` ticks)."""
+    def _solve_ik(self, time_s: float, sample: GaitSample) -> None:
+        """One IK step plus the gravity feedforward, into the joint targets; with
+        ``ik_every_ticks`` > 1 into the end of the next hold, which starts at the last answer."""
+        every = self.params.ik_every_ticks
         q = self.ik.step(time_s=time_s)
-        self.ik_solves += 1
-        target = self.q_joints_target if every == 1 else self._q_to
-        if every > 1:
+        if every == 1:
+            target = self.q_joints_target
+        else:
             self._q_from[:] = self._q_to
+            target = self._q_to
         target[:] = q[FREE_NQ:]
         if self.gravity is not None:
             if sample.swing_foot >= 0:
@@ -300,8 +302,9 @@ class WalkingController:
                 share = self._load_share(sample, self.output.zmp_applied_xy_m)
             tau_g = self.gravity.torques(q, share)
             target += tau_g / self.gravity.stiffness_nm_per_rad
-        if every > 1 and self.ik_solves == 1:
+        if every > 1 and self.ik_solves == 0:
             self._q_from[:] = target  # nothing to hold from before the first solve
+        self.ik_solves += 1
         self._ik_ticks_left = every
 
     def _sample_reference(self, time_s: float) -> GaitSample:

@@ -22,7 +22,7 @@ import math
 import struct
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Protocol
 
 import foxglove
 import mujoco
@@ -60,6 +60,21 @@ FloatArray = np.ndarray
 VecLike = Sequence[float] | np.ndarray
 
 
+class BodyPoses(Protocol):
+    """What :meth:`SceneLogger.log_tick` reads of the simulator: an ``MjData``, or a copy of its
+    body poses taken at the logged tick."""
+
+    @property
+    def xpos(self) -> FloatArray:
+        """Body positions in the world (nbody, 3) [m]."""
+        ...
+
+    @property
+    def xquat(self) -> FloatArray:
+        """Body orientations in the world (nbody, 4), (w, x, y, z)."""
+        ...
+
+
 @dataclass
 class Markers:
     """What :meth:`SceneLogger.log_tick` draws in the world frame (all positions [m], world).
@@ -78,12 +93,12 @@ class Markers:
         ground_z_m: height at which ground-level markers (CP, ZMP, polygon, footprints) are drawn.
     """
 
-    com_m: FloatArray
-    cp_ref_xy_m: FloatArray
-    cp_est_xy_m: FloatArray
-    zmp_desired_xy_m: FloatArray
-    zmp_applied_xy_m: FloatArray
-    zmp_measured_xy_m: FloatArray
+    com_m: VecLike
+    cp_ref_xy_m: VecLike
+    cp_est_xy_m: VecLike
+    zmp_desired_xy_m: VecLike
+    zmp_applied_xy_m: VecLike
+    zmp_measured_xy_m: VecLike
     support_polygon_xy_m: FloatArray
     footprints: Sequence[FloatArray] = field(default_factory=list)
     pushes: Sequence[tuple[FloatArray, FloatArray]] = field(default_factory=list)
@@ -254,7 +269,7 @@ class SceneLogger:
 
     # -- every logged tick ----------------------------------------------------------------------
 
-    def log_tick(self, t_ns: int, data: mujoco.MjData | None, markers: Markers) -> None:
+    def log_tick(self, t_ns: int, data: BodyPoses | None, markers: Markers) -> None:
         """Body transforms (when a model was given) and the markers, at simulation time `t_ns`.
 
         Raises SimulationDiverged naming the field when a value is NaN or infinite; nothing of
@@ -270,7 +285,7 @@ class SceneLogger:
         self._markers_channel.log(update, log_time=t_ns)
         self._recorder.maybe_flush(t_ns)
 
-    def _transforms(self, timestamp: fm.Timestamp, data: mujoco.MjData) -> fm.FrameTransforms:
+    def _transforms(self, timestamp: fm.Timestamp, data: BodyPoses) -> fm.FrameTransforms:
         xpos, xquat = data.xpos, data.xquat
         if not (np.isfinite(xpos).all() and np.isfinite(xquat).all()):
             for body in range(1, xpos.shape[0]):

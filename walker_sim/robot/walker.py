@@ -56,8 +56,16 @@ class FootModel:
 def sole_footprint_xy_m(data: mujoco.MjData, foot: FootModel) -> np.ndarray:
     """The sole rectangle of `foot` where MuJoCo has it, projected on the world ground plane
     (4, 2) [m], corners counter-clockwise."""
-    centre = data.site_xpos[foot.sole_site_id]
-    rot = data.site_xmat[foot.sole_site_id].reshape(3, 3)
+    return footprint_xy_m(
+        data.site_xpos[foot.sole_site_id], data.site_xmat[foot.sole_site_id], foot
+    )
+
+
+def footprint_xy_m(sole_pos_m: np.ndarray, sole_xmat: np.ndarray, foot: FootModel) -> np.ndarray:
+    """:func:`sole_footprint_xy_m` from the sole site's world position (3,) [m] and its rotation
+    matrix (9,) row-major, as MuJoCo's ``site_xpos`` and ``site_xmat`` rows (or copies of them)."""
+    centre = sole_pos_m
+    rot = sole_xmat.reshape(3, 3)
     hx, hy = float(foot.sole_half_size_m[0]), float(foot.sole_half_size_m[1])
     local = np.array([[hx, hy], [-hx, hy], [-hx, -hy], [hx, -hy]])
     return centre[:2] + local @ rot[:2, :2].T

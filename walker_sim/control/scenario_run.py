@@ -11,15 +11,15 @@ import mujoco
 import numpy as np
 
 from walker_sim.control.estimator import GroundTruth, KinematicEstimator, StateEstimate
+from walker_sim.control.run_log import BatchedLog, take_sample
 from walker_sim.control.step_adjustment import StepAdjuster, StepAdjustmentParams
 from walker_sim.control.walking import WalkingController, WalkingParams, initial_q_pin
 from walker_sim.core.footsteps import Foothold, FootstepPlan, default_footholds, plan_from_footholds
 from walker_sim.core.lipm import lipm_omega_per_s
 from walker_sim.errors import IKError, SimulationDiverged
-from walker_sim.logs.foxglove_scene import Markers, SceneLogger, push_arrows
-from walker_sim.logs.recorder import Recorder, object_schema, seconds_to_ns
+from walker_sim.logs.recorder import Recorder, seconds_to_ns
 from walker_sim.robot import names
-from walker_sim.robot.walker import WalkerModel, load_walker, sole_footprint_xy_m
+from walker_sim.robot.walker import WalkerModel, load_walker
 from walker_sim.runner import RunOutcome
 from walker_sim.scenario import LoadedScenario, Scenario, StepAdjustmentConfig
 from walker_sim.scenario_convert import (
@@ -157,7 +157,7 @@ class WalkerRun:
         self.scenario = scenario
         self.robot = robot
         self.scene = scene
-        self.recorder: Recorder | None = None
+        self.log: BatchedLog | None = None
         cfg = scenario.walker
         self.model = scene.mj_model
         self.data = mujoco.MjData(self.model)
@@ -235,200 +235,33 @@ class WalkerRun:
         self.stage_s = np.zeros((self.n_ticks, len(STAGES)) if profile else (0, len(STAGES)))
         self.ticks_run = 0
 
-    # -- logging --------------------------------------------------------------------------------
-
-    def _register_channels(self, rec: Recorder) -> None:
-        rec.add_channel(
-            "/com",
-            object_schema(
-                [
-                    "ref_x_m",
-                    "ref_y_m",
-                    "command_x_m",
-                    "command_y_m",
-                    "command_z_m",
-                    "est_x_m",
-                    "est_y_m",
-                    "est_z_m",
-                    "true_x_m",
-                    "true_y_m",
-                    "true_z_m",
-                    "est_vx_m_s",
-                    "est_vy_m_s",
-                    "true_vx_m_s",
-                    "true_vy_m_s",
-                ]
-            ),
-        )
-        rec.add_channel(
-            "/cp",
-            object_schema(
-                [
-                    "ref_x_m",
-                    "ref_y_m",
-                    "target_x_m",
-                    "target_y_m",
-                    "est_x_m",
-                    "est_y_m",
-                    "true_x_m",
-                    "true_y_m",
-                ]
-            ),
-        )
-        zmp_fields = dict.fromkeys(
-            [
-                "ref_x_m",
-                "ref_y_m",
-                "desired_x_m",
-                "desired_y_m",
-                "applied_x_m",
-                "applied_y_m",
-                "measured_x_m",
-                "measured_y_m",
-                "true_x_m",
-                "true_y_m",
-                "shift_x_m",
-                "shift_y_m",
-            ],
-            "number",
-        )
-        rec.add_channel("/zmp", object_schema({**zmp_fields, "saturated": "boolean"}))
-        rec.add_channel(
-            "/support",
-            {
-                "type": "object",
-                "properties": {
-                    "segment": {"type": "integer"},
-                    "double_support": {"type": "boolean"},
-                    "swing_foot": {"type": "string"},
-                    "polygon_x_m": {"type": "array", "items": {"type": "number"}},
-                    "polygon_y_m": {"type": "array", "items": {"type": "number"}},
-                    "left_force_z_n": {"type": "number"},
-                    "right_force_z_n": {"type": "number"},
-                },
-            },
-        )
-        rec.add_channel("/pelvis", object_schema(["x_m", "y_m", "z_m", "tilt_rad"]))
-
-    def _log(self, rec: Recorder, t_ns: int, est: StateEstimate, truth: StateEstimate) -> None:
-        c = self.controller
-        s, out = c.sample, c.output
-        rec.log(
-            "/com",
-            t_ns,
-            {
-                "ref_x_m": float(s.com_ref_xy_m[0]),
-                "ref_y_m": float(s.com_ref_xy_m[1]),
-                "command_x_m": float(out.com_command_m[0]),
-                "command_y_m": float(out.com_command_m[1]),
-                "command_z_m": float(out.com_command_m[2]),
-                "est_x_m": float(est.com_m[0]),
-                "est_y_m": float(est.com_m[1]),
-                "est_z_m": float(est.com_m[2]),
-                "true_x_m": float(truth.com_m[0]),
-                "true_y_m": float(truth.com_m[1]),
-                "true_z_m": float(truth.com_m[2]),
-                "est_vx_m_s": float(est.com_vel_m_s[0]),
-                "est_vy_m_s": float(est.com_vel_m_s[1]),
-                "true_vx_m_s": float(truth.com_vel_m_s[0]),
-                "true_vy_m_s": float(truth.com_vel_m_s[1]),
-            },
-        )
-        rec.log(
-            "/cp",
-            t_ns,
-            {
-                "ref_x_m": float(s.cp_ref_xy_m[0]),
-                "ref_y_m": float(s.cp_ref_xy_m[1]),
-                "target_x_m": float(out.cp_target_xy_m[0]),
-                "target_y_m": float(out.cp_target_xy_m[1]),
-                "est_x_m": float(est.cp_xy_m[0]),
-                "est_y_m": float(est.cp_xy_m[1]),
-                "true_x_m": float(truth.cp_xy_m[0]),
-                "true_y_m": float(truth.cp_xy_m[1]),
-            },
-        )
-        rec.log(
-            "/zmp",
-            t_ns,
-            {
-                "ref_x_m": float(s.zmp_ref_xy_m[0]),
-                "ref_y_m": float(s.zmp_ref_xy_m[1]),
-                "desired_x_m": float(out.zmp_desired_xy_m[0]),
-                "desired_y_m": float(out.zmp_desired_xy_m[1]),
-                "applied_x_m": float(out.zmp_applied_xy_m[0]),
-                "applied_y_m": float(out.zmp_applied_xy_m[1]),
-                "measured_x_m": float(est.zmp_xy_m[0]),
-                "measured_y_m": float(est.zmp_xy_m[1]),
-                "true_x_m": float(truth.zmp_xy_m[0]),
-                "true_y_m": float(truth.zmp_xy_m[1]),
-                "saturated": bool(out.saturated),
-                "shift_x_m": float(c.zmp_control.shift_xy_m[0]),
-                "shift_y_m": float(c.zmp_control.shift_xy_m[1]),
-            },
-        )
-        polygon = c.polygon
-        vertices = polygon.vertices_xy_m if polygon is not None else np.zeros((0, 2))
-        rec.log(
-            "/support",
-            t_ns,
-            {
-                "segment": int(s.segment_index),
-                "double_support": bool(s.double_support),
-                "swing_foot": {-1: "none", 0: "left", 1: "right"}[s.swing_foot],
-                "polygon_x_m": [float(v) for v in vertices[:, 0]],
-                "polygon_y_m": [float(v) for v in vertices[:, 1]],
-                "left_force_z_n": float(est.foot_force_z_n[0]),
-                "right_force_z_n": float(est.foot_force_z_n[1]),
-            },
-        )
-        if self.scene_logger is not None:
-            self.scene_logger.log_tick(
-                t_ns,
-                self.data,
-                Markers(
-                    com_m=est.com_m,
-                    cp_ref_xy_m=s.cp_ref_xy_m,
-                    cp_est_xy_m=est.cp_xy_m,
-                    zmp_desired_xy_m=out.zmp_desired_xy_m,
-                    zmp_applied_xy_m=out.zmp_applied_xy_m,
-                    zmp_measured_xy_m=est.zmp_xy_m,
-                    support_polygon_xy_m=vertices,
-                    footprints=[sole_footprint_xy_m(self.data, f) for f in self.robot.feet],
-                    pushes=push_arrows(self.data, self.pushes.active_forces()),
-                ),
-            )
-        pelvis = self.data.xpos[self.robot.pelvis_body_id]
-        rec.log(
-            "/pelvis",
-            t_ns,
-            {
-                "x_m": float(pelvis[0]),
-                "y_m": float(pelvis[1]),
-                "z_m": float(pelvis[2]),
-                "tilt_rad": float(
-                    math.acos(min(1.0, max(-1.0, self.data.xmat[self.robot.pelvis_body_id, 8])))
-                ),
-            },
-        )
-
     def _event(
         self, t_s: float, kind: str, message: str, level: str = "info", **fields: object
     ) -> None:
         self.monitor.events.append(f"{t_s:.3f} s {kind}: {message}")
-        if self.recorder is not None:
-            self.recorder.event(seconds_to_ns(t_s), kind, message, level, **fields)
+        if self.log is not None:
+            self.log.event(seconds_to_ns(t_s), kind, message, level, **fields)
 
     # -- the loop -------------------------------------------------------------------------------
 
     def run(self, recorder: Recorder | None = None) -> RunOutcome:
-        """Walk the scenario once (a WalkerRun is used for one run only)."""
-        self.recorder = recorder
-        self.scene_logger: SceneLogger | None = None
-        if recorder is not None:
-            self._register_channels(recorder)
-            self.scene_logger = SceneLogger(recorder, self.model)
-            self.scene_logger.log_static(0)
+        """Walk the scenario once (a WalkerRun is used for one run only).
+
+        With a recorder, the samples and events are written in batches
+        (:mod:`walker_sim.control.run_log`), all of them before this returns or raises.
+        """
+        self.log = BatchedLog(recorder, self.model, self.robot) if recorder is not None else None
+        try:
+            outcome = self._walk()
+        except BaseException:
+            if self.log is not None:
+                self.log.drain_after_error()
+            raise
+        if self.log is not None:
+            self.log.drain()
+        return outcome
+
+    def _walk(self) -> RunOutcome:
         model, data, robot = self.model, self.data, self.robot
         controller, estimator = self.controller, self.estimator
         fall: Fall | None = None
@@ -438,6 +271,7 @@ class WalkerRun:
         t_s = 0.0
         profile = self.profile
         clock = time.perf_counter
+        log = self.log
         tick = 0
         while tick < self.n_ticks:
             t_s = tick * self.control_period_s
@@ -446,7 +280,7 @@ class WalkerRun:
             if (
                 self.use_truth
                 or tick % self.monitor_every == 0
-                or (self.recorder is not None and tick % self.log_every == 0)
+                or (log is not None and tick % self.log_every == 0)
             ):
                 self.truth.update(model, data)
             state = truth if self.use_truth else est
@@ -476,10 +310,20 @@ class WalkerRun:
             if tick % self.monitor_every == 0:
                 self._monitor(truth)
             c2 = clock() if profile else 0.0
-            if self.recorder is not None and tick % self.log_every == 0:
+            if log is not None and tick % self.log_every == 0:
                 if not (np.all(np.isfinite(data.qpos)) and np.all(np.isfinite(est.com_m))):
                     break
-                self._log(self.recorder, seconds_to_ns(t_s), est, truth)
+                log.add(
+                    take_sample(
+                        seconds_to_ns(t_s),
+                        controller,
+                        est,
+                        truth,
+                        data,
+                        robot,
+                        self.pushes.active_forces(),
+                    )
+                )
             c3 = clock() if profile else 0.0
             for sub in range(self.substeps):
                 t_phys = t_s + sub * self.model.opt.timestep

@@ -154,6 +154,48 @@ expect: {fall: false}
 """
 
 
+def test_servo_targets_move_linearly_over_a_long_control_period(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """With 5 physics steps per control period, each step's servo targets lie on the line from
+    the last period's command to the new one, and reach the new one on the period's last step."""
+    from walker_sim.control.scenario_run import prepare_walker_run
+
+    text = _ONE_STEP + "walker: {control_period_s: 0.005}\n"
+    run = prepare_walker_run(LoadedScenario(parse_scenario(text, "s.yaml", "s"), None, text))
+    run.n_ticks = 200
+    commands = [run.data.ctrl.copy()]
+    step = mujoco.mj_step
+
+    def recording_step(model: mujoco.MjModel, data: mujoco.MjData) -> None:
+        commands.append(data.ctrl.copy())
+        step(model, data)
+
+    monkeypatch.setattr(mujoco, "mj_step", recording_step)
+    run.run(None)
+    ctrl = np.array(commands)
+    assert ctrl.shape[0] == 1 + 200 * 5
+    moved = 0.0
+    for tick in range(200):
+        start, period = ctrl[5 * tick], ctrl[5 * tick + 1 : 5 * tick + 6]
+        for j in range(5):
+            expected = start + (j + 1) / 5 * (period[-1] - start)
+            np.testing.assert_allclose(period[j], expected, rtol=0, atol=1e-12)
+        moved = max(moved, float(np.abs(period[-1] - start).max()))
+    assert moved > 1e-4  # the targets do move: the test is not of a robot standing still
+
+
+@pytest.mark.slow
+def test_a_nominal_walk_arrives_with_a_20_ms_controller() -> None:
+    """Held still over each period, the servo targets made this walk fall at 4 ms and longer."""
+    text = (Path(__file__).parents[1] / "scenarios/walker/nominal_ecpt_rigid.yaml").read_text()
+    text = text.replace("walker:\n", "walker:\n  control_period_s: 0.02\n", 1)
+    outcome, verdict = run_scenario(
+        LoadedScenario(parse_scenario(text, "p20.yaml", "p20"), None, text), None
+    )
+    assert not outcome.fell and verdict.passed, verdict.mismatches
+
+
 @pytest.mark.parametrize("ik_period_s", [None, 0.004])
 def test_the_ik_runs_every_tick_unless_given_a_period(ik_period_s: float | None) -> None:
     """By default one IK solve per tick; with ik_period_s one per period, and the joint targets

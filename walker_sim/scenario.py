@@ -196,8 +196,9 @@ class WalkerConfig(StrictModel):
     physics_timestep_s: Annotated[float, Field(gt=1e-5, le=0.001, allow_inf_nan=False)] = 0.001
     control_period_s: Annotated[float, Field(gt=1e-5, le=0.02, allow_inf_nan=False)] = 0.001
     """Control period: estimator, CP law, eq. (9) and the IK all run once per period, with the
-    physics stepped in between. Every shipped result is at 1 ms; longer periods run faster and
-    change outcomes (README, Speed)."""
+    physics stepped in between and the servo targets moving linearly from the last command to
+    the new one. Every shipped result is at 1 ms; longer periods run faster and change outcomes
+    (README, Speed)."""
     ik_period_s: Annotated[float, Field(gt=1e-5, le=0.02, allow_inf_nan=False)] | None = None
     """Whole-body IK (and gravity feedforward) period, a whole multiple of control_period_s;
     the joint targets move linearly between solves. None: every control period, which is what

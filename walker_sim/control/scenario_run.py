@@ -272,6 +272,12 @@ class WalkerRun:
         profile = self.profile
         clock = time.perf_counter
         log = self.log
+        substeps = self.substeps
+        # With a control period of several physics steps the servo targets move linearly from
+        # the last command to the new one (the IK's pose for the end of the period) over the
+        # period; held still instead, they made the nominal walks fall at 4-5 ms (README, Speed).
+        hold = substeps > 1
+        ctrl_from, ctrl_to = data.ctrl.copy(), data.ctrl.copy()
         tick = 0
         while tick < self.n_ticks:
             t_s = tick * self.control_period_s
@@ -306,7 +312,7 @@ class WalkerRun:
             if adjuster is not None and len(adjuster.adjustments) > self._adjustments_reported:
                 self._adjustment_events(adjuster)
                 self._extend_run(controller.plan.duration_s)
-            robot.ctrl_from_q_joints(q_target, out=data.ctrl)
+            robot.ctrl_from_q_joints(q_target, out=ctrl_to if hold else data.ctrl)
             if tick % self.monitor_every == 0:
                 self._monitor(truth)
             c2 = clock() if profile else 0.0
@@ -325,11 +331,19 @@ class WalkerRun:
                     )
                 )
             c3 = clock() if profile else 0.0
-            for sub in range(self.substeps):
+            for sub in range(substeps):
                 t_phys = t_s + sub * self.model.opt.timestep
                 for what, push in self.pushes.apply(data, t_phys):
                     self._push_event(t_phys, what, push)
+                if hold:
+                    if sub + 1 < substeps:
+                        step = ctrl_to - ctrl_from
+                        np.add(ctrl_from, ((sub + 1) / substeps) * step, out=data.ctrl)
+                    else:
+                        data.ctrl[:] = ctrl_to
                 mujoco.mj_step(model, data)
+            if hold:
+                ctrl_from[:] = ctrl_to
             if profile:
                 row = self.stage_s[tick]
                 row[0] = c1 - c0

@@ -37,7 +37,7 @@ from walker_sim.control.estimator import StateEstimate
 from walker_sim.control.walking import WalkingController
 from walker_sim.errors import SimulationDiverged
 from walker_sim.logs.foxglove_scene import Markers, SceneLogger, push_arrows
-from walker_sim.logs.recorder import NS_PER_S, Recorder, object_schema
+from walker_sim.logs.recorder import CP_FIELDS, CP_TOPIC, NS_PER_S, Recorder, object_schema
 from walker_sim.robot.walker import WalkerModel, footprint_xy_m
 from walker_sim.sim.pushes import ScheduledPush
 
@@ -71,21 +71,7 @@ def register_channels(rec: Recorder) -> None:
             ]
         ),
     )
-    rec.add_channel(
-        "/cp",
-        object_schema(
-            [
-                "ref_x_m",
-                "ref_y_m",
-                "target_x_m",
-                "target_y_m",
-                "est_x_m",
-                "est_y_m",
-                "true_x_m",
-                "true_y_m",
-            ]
-        ),
-    )
+    rec.add_channel(CP_TOPIC, object_schema(CP_FIELDS))
     zmp_fields = dict.fromkeys(
         [
             "ref_x_m",
@@ -292,7 +278,7 @@ class BatchedLog:
             },
         )
         rec.log(
-            "/cp",
+            CP_TOPIC,
             t_ns,
             {
                 "ref_x_m": x.cp_ref_xy_m[0],

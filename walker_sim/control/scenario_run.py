@@ -277,7 +277,7 @@ class WalkerRun:
         # the last command to the new one (the IK's pose for the end of the period) over the
         # period; held still instead, they made the nominal walks fall at 4-5 ms (README, Speed).
         hold = substeps > 1
-        ctrl_from, ctrl_to = data.ctrl.copy(), data.ctrl.copy()
+        ctrl_from, ctrl_to, ctrl_step = data.ctrl.copy(), data.ctrl.copy(), np.zeros_like(data.ctrl)
         tick = 0
         while tick < self.n_ticks:
             t_s = tick * self.control_period_s
@@ -331,14 +331,15 @@ class WalkerRun:
                     )
                 )
             c3 = clock() if profile else 0.0
+            if hold:
+                np.subtract(ctrl_to, ctrl_from, out=ctrl_step)
             for sub in range(substeps):
                 t_phys = t_s + sub * self.model.opt.timestep
                 for what, push in self.pushes.apply(data, t_phys):
                     self._push_event(t_phys, what, push)
                 if hold:
                     if sub + 1 < substeps:
-                        step = ctrl_to - ctrl_from
-                        np.add(ctrl_from, ((sub + 1) / substeps) * step, out=data.ctrl)
+                        np.add(ctrl_from, ((sub + 1) / substeps) * ctrl_step, out=data.ctrl)
                     else:
                         data.ctrl[:] = ctrl_to
                 mujoco.mj_step(model, data)

@@ -13,7 +13,7 @@ from walker_sim.core.footsteps import FootstepPlan, GaitParams, plan_footsteps
 from walker_sim.core.zmp import foot_rectangle_xy_m
 from walker_sim.lipm.simulator import LipmParams, LipmPush, LipmResult, LipmSeries, simulate
 from walker_sim.logs.foxglove_scene import Markers, SceneLogger
-from walker_sim.logs.recorder import Recorder, object_schema, seconds_to_ns
+from walker_sim.logs.recorder import CP_FIELDS, CP_TOPIC, Recorder, object_schema, seconds_to_ns
 from walker_sim.runner import RunOutcome
 from walker_sim.scenario import LoadedScenario, Scenario
 from walker_sim.scenario_convert import (
@@ -184,21 +184,7 @@ def _log(
             ]
         ),
     )
-    rec.add_channel(
-        "/cp",
-        object_schema(
-            [
-                "ref_x_m",
-                "ref_y_m",
-                "target_x_m",
-                "target_y_m",
-                "est_x_m",
-                "est_y_m",
-                "true_x_m",
-                "true_y_m",
-            ]
-        ),
-    )
+    rec.add_channel(CP_TOPIC, object_schema(CP_FIELDS))
     rec.add_channel(
         "/zmp",
         object_schema(
@@ -292,7 +278,7 @@ def _log(
             },
         )
         rec.log(
-            "/cp",
+            CP_TOPIC,
             t_ns,
             {
                 "ref_x_m": float(cp_ref[k, 0]),

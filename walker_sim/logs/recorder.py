@@ -29,6 +29,18 @@ METADATA_RUN = "walker_sim.run"
 METADATA_VERDICT = "walker_sim.verdict"
 EVENTS_TOPIC = "/events"
 LOG_TOPIC = "/log"
+#: The capture-point channel, written alike by LIPM and walker runs (plots and videos read it).
+CP_TOPIC = "/cp"
+CP_FIELDS = (
+    "ref_x_m",
+    "ref_y_m",
+    "target_x_m",
+    "target_y_m",
+    "est_x_m",
+    "est_y_m",
+    "true_x_m",
+    "true_y_m",
+)
 
 _EVENT_SCHEMA: dict[str, Any] = {
     "type": "object",

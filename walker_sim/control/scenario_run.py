@@ -44,6 +44,10 @@ STAGES = (
     "logging",
 )
 MONITOR_PERIOD_S = 0.01  # metrics are sampled at 100 Hz, whatever the log rate
+# A stance sole that turns on the ground by more than this in one single support is reported (an
+# event). Nominal steps turn it by less than 0.01 rad; a capture step taken with the CP beyond the
+# stance sole's corner turned it by up to 0.65 rad (docs/step_adjustment.md).
+STANCE_TURN_REPORT_RAD = 0.05
 
 
 def _mjcf_path(loaded: LoadedScenario) -> Path | None:
@@ -227,6 +231,11 @@ class WalkerRun:
         self.monitor_period_s = self.monitor_every * cfg.control_period_s
         self.use_truth = cfg.state_source == "ground_truth"
         self._last_contact = [True, True]
+        # The single support being watched for a turning stance sole: (segment, swing foot, extra
+        # steps added), the stance sole's yaw when it began, and whether it was reported.
+        self._stance_key: tuple[int, int, int] = (-1, -1, -1)
+        self._stance_yaw0_rad = 0.0
+        self._stance_turn_reported = False
         self._adjustments_reported = 0
         self.monitor = _Monitor()
         self.profile = profile
@@ -315,6 +324,7 @@ class WalkerRun:
             robot.ctrl_from_q_joints(q_target, out=ctrl_to if hold else data.ctrl)
             if tick % self.monitor_every == 0:
                 self._monitor(truth)
+                self._stance_turn(t_s)
             c2 = clock() if profile else 0.0
             if log is not None and tick % self.log_every == 0:
                 if not (np.all(np.isfinite(data.qpos)) and np.all(np.isfinite(est.com_m))):
@@ -390,6 +400,48 @@ class WalkerRun:
                     force_z_n=float(est.foot_force_z_n[foot]),
                 )
                 self._last_contact[foot] = contact
+
+    def _stance_turn(self, t_s: float) -> None:
+        """Report (once per single support) a stance sole that turns about the vertical on the
+        ground by more than STANCE_TURN_REPORT_RAD: the simulator's pose, not the estimate. The
+        whole robot turns with it, and the swing foot lands off its target by the lever."""
+        sample = self.controller.sample
+        swing = sample.swing_foot
+        if swing < 0:
+            return
+        adjuster = self.controller.step_adjuster
+        key = (
+            sample.segment_index,
+            swing,
+            0 if adjuster is None else adjuster.extra_steps_added,
+        )
+        stance = 1 - swing
+        xmat = self.data.site_xmat[self.robot.feet[stance].sole_site_id]
+        yaw_rad = math.atan2(xmat[3], xmat[0])
+        if key != self._stance_key:
+            self._stance_key = key
+            self._stance_yaw0_rad = yaw_rad
+            self._stance_turn_reported = False
+            return
+        if self._stance_turn_reported:
+            return
+        turn_rad = math.remainder(yaw_rad - self._stance_yaw0_rad, math.tau)
+        if abs(turn_rad) <= STANCE_TURN_REPORT_RAD:
+            return
+        self._stance_turn_reported = True
+        segment = self.controller.plan.segments[sample.segment_index]
+        side = "left" if stance == 0 else "right"
+        self._event(
+            t_s,
+            "stance_foot_turned",
+            f"the {side} stance foot turned {turn_rad:+.3f} rad on the ground in {segment.kind} "
+            f"{segment.index} (more than {STANCE_TURN_REPORT_RAD} rad): the swing foot lands "
+            "off its target",
+            "warning",
+            foot=side,
+            turn_rad=turn_rad,
+            segment=int(segment.index),
+        )
 
     def _adjustment_events(self, adjuster: StepAdjuster) -> None:
         for adjustment in adjuster.adjustments[self._adjustments_reported :]:

@@ -435,8 +435,8 @@ class WalkerRun:
             t_s,
             "stance_foot_turned",
             f"the {side} stance foot turned {turn_rad:+.3f} rad on the ground in {segment.kind} "
-            f"{segment.index} (more than {STANCE_TURN_REPORT_RAD} rad): the swing foot lands "
-            "off its target",
+            f"{segment.index} (more than {STANCE_TURN_REPORT_RAD} rad); the whole robot, swing "
+            "foot included, turns with it",
             "warning",
             foot=side,
             turn_rad=turn_rad,

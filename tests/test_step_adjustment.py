@@ -417,3 +417,21 @@ def test_landing_earlier_is_what_saves_cpt_from_a_140_n_forward_push() -> None:
     assert walker_survives(base, case, 140.0)
     assert not walker_survives(fixed_timing, case, 140.0)
     assert not walker_survives(base, PushCase("cpt", "rigid", "forward"), 140.0)
+
+
+@pytest.mark.slow
+def test_a_step_the_trailing_leg_can_follow_keeps_an_85_n_lateral_push() -> None:
+    """85 N toward the swinging foot for 0.2 s at mid swing of step 3, eCPS in x, rigid ground,
+    with stepping: with steps up to 0.45 m wide the trailing leg runs out of reach in the next
+    double support and the walk falls in the final stand; the 0.40 m default keeps it up."""
+    from walker_sim.analysis.push_recovery import PushCase, walker_survives
+
+    base = (Path(__file__).parents[1] / "scenarios/walker/nominal_ecpt_rigid.yaml").read_text()
+    wide = base.replace(
+        "controller:\n", "controller:\n  step_adjustment: {max_step_width_m: 0.45}\n", 1
+    )
+    assert wide != base
+    case = PushCase("ecps", "rigid", "lateral", stepping=True)
+    assert StepAdjustmentParams().max_step_width_m == pytest.approx(0.40)
+    assert walker_survives(base, case, 85.0)
+    assert not walker_survives(wide, case, 85.0)

@@ -110,8 +110,11 @@ class StepAdjustmentConfig(StrictModel):
     touchdown (along the stance foot; null: no such limit). Nominal steps land 0.125 m ahead of
     the CoM with the knee near straight; a forward-adjusted foot sent 0.24 m ahead could not reach
     the ground and landed 0.26 s late."""
-    max_step_width_m: Annotated[float, Field(gt=0.0, le=1.0, allow_inf_nan=False)] = 0.45
-    """Largest lateral distance between the stance foot and the landing foot."""
+    max_step_width_m: Annotated[float, Field(gt=0.0, le=1.0, allow_inf_nan=False)] = 0.40
+    """Largest lateral distance between the stance foot and the landing foot. After a 0.45 m step
+    the trailing leg ran out of reach in the next double support (knee straight, ankle roll at
+    its 0.4 rad limit) with the CoM still 0.09 m inside the new stance foot, where single support
+    wants it about 0.06 m inside: 0.40 m leaves it room (docs/step_adjustment.md)."""
     min_step_width_m: Annotated[float, Field(gt=0.0, le=1.0, allow_inf_nan=False)] = 0.18
     """Smallest lateral distance, to the swing foot's own side (the legs never cross)."""
     min_swing_time_left_s: Annotated[float, Field(ge=0.0, le=5.0, allow_inf_nan=False)] = 0.10

@@ -1,5 +1,5 @@
 description: >-
-  Lateral (-y, toward the swinging right foot) push of 0.35 x body weight (158 N) for 0.1 s at 50 % of the swing of step 6, the last step, lawn ground, CPS on both axes, online step adjustment and up to two end-of-walk extra steps. Measured here: it falls, 1.7 s into the final stand: the last step, sent 0.25 m outward to the 0.45 m width limit, touches the lawn 0.14 s early and the feet rock; the extra steps fire 0.74 s into the final stand and do not save it. With fixed footholds it comes to rest. A loss that stepping causes, kept as it is.
+  Lateral (-y, toward the swinging right foot) push of 0.35 x body weight (158 N) for 0.1 s at 50 % of the swing of step 6, the last step, lawn ground, CPS on both axes, online step adjustment and up to two end-of-walk extra steps. Measured here: it falls at 10.9 s: the last step, sent outward to the 0.40 m width limit, lands 0.14 m inward and 0.15 m short of it; the extra steps fire, the capture step is down at 9.9 s and the robot falls in the closing step. With fixed footholds it comes to rest. A loss that stepping causes, kept as it is.
 model: walker
 seed: 7
 gait:

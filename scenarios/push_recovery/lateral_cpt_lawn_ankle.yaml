@@ -1,5 +1,5 @@
 description: >-
-  Lateral (+y, toward the swinging left foot) push of 0.35 x body weight (158 N) for 0.1 s at 50 % of the swing of step 3, lawn ground, CPT on both axes, fixed footholds (ankle only). Measured here: it falls (and also with stepping).
+  Lateral (+y, toward the swinging left foot) push of 0.35 x body weight (158 N) for 0.1 s at 50 % of the swing of step 3, lawn ground, CPT on both axes, fixed footholds (ankle only). Measured here: it falls; with stepping it walks on.
 model: walker
 seed: 7
 gait:

@@ -1,5 +1,5 @@
 description: >-
-  Lateral (+y, toward the swinging left foot) push of 0.35 x body weight (158 N) for 0.1 s at 50 % of the swing of step 3, rigid ground, eCPS on both axes, with online step adjustment. Measured here: it walks on (it does with fixed footholds too).
+  Lateral (+y, toward the swinging left foot) push of 0.35 x body weight (158 N) for 0.1 s at 50 % of the swing of step 3, rigid ground, eCPS on both axes, with online step adjustment. Measured here: it walks on and stops at the plan (with fixed footholds it walks on, off the plan).
 model: walker
 seed: 7
 gait:

@@ -1,5 +1,5 @@
 description: >-
-  Push of 158 N (0.35 x body weight) for 0.1 s at 50 % of the swing of step 3 in a horizontal direction drawn from seed 7, lawn ground, eCPS on both axes, fixed footholds (ankle only). Measured here: it falls; with stepping it walks on.
+  Push of 158 N (0.35 x body weight) for 0.1 s at 50 % of the swing of step 3 in a horizontal direction drawn from seed 7, lawn ground, eCPS on both axes, fixed footholds (ankle only). Measured here: it falls, and with stepping too (it walked with stepping under the 0.45 m step width limit of before).
 model: walker
 seed: 7
 gait:

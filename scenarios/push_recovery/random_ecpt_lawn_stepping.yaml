@@ -1,5 +1,5 @@
 description: >-
-  Push of 158 N (0.35 x body weight) for 0.1 s at 50 % of the swing of step 3 in a horizontal direction drawn from seed 7, lawn ground, eCPT on both axes, with online step adjustment. Measured here: it walks on; with fixed footholds it falls.
+  Push of 158 N (0.35 x body weight) for 0.1 s at 50 % of the swing of step 3 in a horizontal direction drawn from seed 7, lawn ground, eCPT on both axes, with online step adjustment. Measured here: it falls at 7.8 s, as with fixed footholds: step 4 is sent outward to the 0.40 m step width limit, and the robot falls in step 6. With the 0.45 m limit of before it walked on; 0.40 m raises the lateral thresholds of the push table (docs/step_adjustment.md). A walk the narrower limit loses, kept as it is.
 model: walker
 seed: 7
 gait:
@@ -23,4 +23,4 @@ pushes:
     body: pelvis
     random_direction: true
 expect:
-  fall: false
+  fall: true

@@ -91,7 +91,7 @@ class StepAdjustmentParams:
 
     max_step_length_m: float = 0.35
     max_reach_from_com_m: float | None = 0.15  # None: no limit relative to the CoM
-    max_step_width_m: float = 0.45
+    max_step_width_m: float = 0.40  # the trailing leg's reach in the next double support
     min_step_width_m: float = 0.18
     min_swing_time_left_s: float = 0.10
     max_swing_time_left_s: float = 0.45

@@ -35,6 +35,10 @@ def test_short_bench_writes_every_figure(tmp_path: Path) -> None:
         "logged_ticks_per_s",
         "ratio_full_vs_bare",
         "ratio_logged_vs_bare",
+        "in_loop_step_median_us",
+        "in_loop_step_mean_us",
+        "replayed_step_median_us",
+        "replayed_step_mean_us",
     ):
         assert _positive_finite(payload[key]), (key, payload[key])
     assert payload["ticks"] == 300
@@ -65,3 +69,30 @@ def test_bench_rejects_a_lipm_scenario_as_the_walker_scenario() -> None:
         "error: nominal_ecps: the full-stack benchmark needs a model: walker scenario, "
         "got model: lipm" in result.output
     )
+
+
+def test_a_wrapped_physics_step_is_called_for_every_step_and_changes_nothing() -> None:
+    """The benchmark times and records the walk's mj_step calls through WalkerRun.physics_step;
+    a wrapped step is called once per physics step and leaves the run bit for bit the same."""
+    import mujoco
+    import numpy as np
+
+    from walker_sim.control.scenario_run import prepare_walker_run
+    from walker_sim.scenario import load_scenario
+
+    plain = prepare_walker_run(load_scenario(RIGID))
+    plain.n_ticks = 200
+    plain.run(None)
+    wrapped = prepare_walker_run(load_scenario(RIGID))
+    wrapped.n_ticks = 200
+    calls = []
+
+    def step(model: mujoco.MjModel, data: mujoco.MjData) -> None:
+        calls.append(data.time)
+        mujoco.mj_step(model, data)
+
+    wrapped.physics_step = step
+    wrapped.run(None)
+    assert len(calls) == 200 * wrapped.substeps
+    assert np.array_equal(plain.data.qpos, wrapped.data.qpos)
+    assert np.array_equal(plain.data.qvel, wrapped.data.qvel)

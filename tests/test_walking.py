@@ -154,9 +154,7 @@ expect: {fall: false}
 """
 
 
-def test_servo_targets_move_linearly_over_a_long_control_period(
-    monkeypatch: pytest.MonkeyPatch,
-) -> None:
+def test_servo_targets_move_linearly_over_a_long_control_period() -> None:
     """With 5 physics steps per control period, each step's servo targets lie on the line from
     the last period's command to the new one, and reach the new one on the period's last step."""
     from walker_sim.control.scenario_run import prepare_walker_run
@@ -171,7 +169,7 @@ def test_servo_targets_move_linearly_over_a_long_control_period(
         commands.append(data.ctrl.copy())
         step(model, data)
 
-    monkeypatch.setattr(mujoco, "mj_step", recording_step)
+    run.physics_step = recording_step
     run.run(None)
     ctrl = np.array(commands)
     assert ctrl.shape[0] == 1 + 200 * 5

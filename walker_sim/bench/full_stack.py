@@ -7,6 +7,10 @@ Three ways to simulate the same scenario, model and timestep for the same simula
 (b) the full stack (estimator, gait reference, CP/ZMP control, IK, physics), no log;
 (c) the full stack logging at the scenario's ``log.rate_hz`` to a temporary MCAP file.
 
+Two figures say what the physics costs inside the stack: ``mj_step`` timed one call at a time
+inside a run of (b), and the same run's states, each set with ``mj_setState`` and stepped once
+in a tight loop (the walk's own states, without the controller's work between the steps).
+
 The three are interleaved per repetition so that they share the machine's noise; the figures are
 medians over the repetitions. A separate ``profile=True`` run of (c) gives the per-stage times;
 its timers are not in (b) or (c). Medians over ticks hide the stages that run every n-th tick
@@ -60,6 +64,10 @@ class StackBench:
     profiled_ticks: int
     profiled_tick_mean_us: float
     """Wall time of the profiled run per tick [µs] (timers included)."""
+    in_loop_step_us: tuple[float, float]
+    """``mj_step`` inside a run of (b), one call at a time: (median, mean) [µs]."""
+    replayed_step_us: tuple[float, float]
+    """The same run's states replayed one ``mj_step`` each in a tight loop: (median, mean) [µs]."""
 
     @property
     def simulated_s(self) -> float:
@@ -114,6 +122,10 @@ class StackBench:
             "unaccounted_mean_us": self.unaccounted_us,
             "profiled_ticks": self.profiled_ticks,
             "profiled_tick_mean_us": self.profiled_tick_mean_us,
+            "in_loop_step_median_us": self.in_loop_step_us[0],
+            "in_loop_step_mean_us": self.in_loop_step_us[1],
+            "replayed_step_median_us": self.replayed_step_us[0],
+            "replayed_step_mean_us": self.replayed_step_us[1],
         }
 
 
@@ -169,6 +181,49 @@ def _time_logged(
     return elapsed * ticks / max(run.ticks_run, 1)
 
 
+def _time_physics_in_loop(
+    loaded: LoadedScenario, robot: WalkerModel, scene: Scene, ticks: int
+) -> tuple[tuple[float, float], tuple[float, float]]:
+    """(median, mean) [µs] of ``mj_step`` inside a run of (b), and of the same states replayed."""
+    run = _walker_run(loaded, robot, scene, ticks)
+    model = scene.mj_model
+    spec = mujoco.mjtState.mjSTATE_INTEGRATION
+    size = mujoco.mj_stateSize(model, spec)
+    substeps = round(loaded.scenario.walker.control_period_s / model.opt.timestep)
+    states = np.zeros((ticks * substeps, size))
+    in_loop_s = np.zeros(ticks * substeps)
+    count = 0
+    step, get_state, clock = mujoco.mj_step, mujoco.mj_getState, time.perf_counter
+
+    def timed_step(m: mujoco.MjModel, d: mujoco.MjData) -> None:
+        nonlocal count
+        if count < states.shape[0]:
+            get_state(m, d, states[count], spec)
+            t0 = clock()
+            step(m, d)
+            in_loop_s[count] = clock() - t0
+            count += 1
+        else:
+            step(m, d)
+
+    run.physics_step = timed_step
+    run.run(None)
+    data = mujoco.MjData(model)
+    replayed_s = np.zeros(count)
+    for k in range(count):
+        mujoco.mj_setState(model, data, states[k], spec)
+        t0 = clock()
+        step(model, data)
+        replayed_s[k] = clock() - t0
+    if count == 0:
+        return (0.0, 0.0), (0.0, 0.0)
+    loop_us, replay_us = in_loop_s[:count] * 1e6, replayed_s * 1e6
+    return (
+        (float(np.median(loop_us)), float(np.mean(loop_us))),
+        (float(np.median(replay_us)), float(np.mean(replay_us))),
+    )
+
+
 def bench_full_stack(
     loaded: LoadedScenario, repeats: int = 3, duration_s: float | None = None
 ) -> StackBench:
@@ -212,6 +267,7 @@ def bench_full_stack(
             profiled.run(recorder)
             profiled_s = time.perf_counter() - t0
             recorder.finish({"status": "benchmark"})
+    in_loop, replayed = _time_physics_in_loop(loaded, robot, scene, ticks)
     stage_s = profiled.stage_s[: profiled.ticks_run]
     if stage_s.shape[0] == 0:
         stage_s = np.zeros((1, len(STAGES)))
@@ -229,4 +285,6 @@ def bench_full_stack(
         stages_mean_us={s: float(np.mean(stage_s[:, i])) * 1e6 for i, s in enumerate(STAGES)},
         profiled_ticks=int(profiled.ticks_run),
         profiled_tick_mean_us=profiled_s / max(profiled.ticks_run, 1) * 1e6,
+        in_loop_step_us=in_loop,
+        replayed_step_us=replayed,
     )

@@ -108,6 +108,14 @@ def register(app: typer.Typer) -> None:
         stages.add_row("(rest of the tick)", "", f"{result.unaccounted_us:.1f}")
         stages.add_row("whole tick", "", f"{result.profiled_tick_mean_us:.1f}")
         console.print(stages)
+        loop_med, loop_mean = result.in_loop_step_us
+        replay_med, replay_mean = result.replayed_step_us
+        bare_us = 1e6 / result.bare_ticks_per_s / result.physics_steps_per_tick
+        console.print(
+            f"mj_step inside (b), one call at a time: {loop_med:.1f} µs median "
+            f"({loop_mean:.1f} mean); the same states replayed in a tight loop: "
+            f"{replay_med:.1f} µs ({replay_mean:.1f}); bare: {bare_us:.1f} µs per step"
+        )
         payload: dict[str, Any] = result.to_json()
         if lipm_result is not None:
             payload["lipm"] = lipm_result.to_json()

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -243,6 +244,9 @@ class WalkerRun:
         # Per-tick seconds in each of STAGES (profile runs only).
         self.stage_s = np.zeros((self.n_ticks, len(STAGES)) if profile else (0, len(STAGES)))
         self.ticks_run = 0
+        # What advances the simulator one physics step: mujoco.mj_step, or a wrapper of it that
+        # times it or records the states it is given (walker_sim.bench).
+        self.physics_step: Callable[[mujoco.MjModel, mujoco.MjData], None] = mujoco.mj_step
 
     def _event(
         self, t_s: float, kind: str, message: str, level: str = "info", **fields: object
@@ -287,6 +291,7 @@ class WalkerRun:
         # period; held still instead, they made the nominal walks fall at 4-5 ms (README, Speed).
         hold = substeps > 1
         ctrl_from, ctrl_to, ctrl_step = data.ctrl.copy(), data.ctrl.copy(), np.zeros_like(data.ctrl)
+        physics_step = self.physics_step
         tick = 0
         while tick < self.n_ticks:
             t_s = tick * self.control_period_s
@@ -352,7 +357,7 @@ class WalkerRun:
                         np.add(ctrl_from, ((sub + 1) / substeps) * ctrl_step, out=data.ctrl)
                     else:
                         data.ctrl[:] = ctrl_to
-                mujoco.mj_step(model, data)
+                physics_step(model, data)
             if hold:
                 ctrl_from[:] = ctrl_to
             if profile:

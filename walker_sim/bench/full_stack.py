@@ -189,9 +189,8 @@ def _time_physics_in_loop(
     model = scene.mj_model
     spec = mujoco.mjtState.mjSTATE_INTEGRATION
     size = mujoco.mj_stateSize(model, spec)
-    substeps = round(loaded.scenario.walker.control_period_s / model.opt.timestep)
-    states = np.zeros((ticks * substeps, size))
-    in_loop_s = np.zeros(ticks * substeps)
+    states = np.zeros((ticks * run.substeps, size))
+    in_loop_s = np.zeros(ticks * run.substeps)
     count = 0
     step, get_state, clock = mujoco.mj_step, mujoco.mj_getState, time.perf_counter
 
@@ -208,6 +207,8 @@ def _time_physics_in_loop(
 
     run.physics_step = timed_step
     run.run(None)
+    if count == 0:
+        return (0.0, 0.0), (0.0, 0.0)
     data = mujoco.MjData(model)
     replayed_s = np.zeros(count)
     for k in range(count):
@@ -215,8 +216,6 @@ def _time_physics_in_loop(
         t0 = clock()
         step(model, data)
         replayed_s[k] = clock() - t0
-    if count == 0:
-        return (0.0, 0.0), (0.0, 0.0)
     loop_us, replay_us = in_loop_s[:count] * 1e6, replayed_s * 1e6
     return (
         (float(np.median(loop_us)), float(np.mean(loop_us))),

@@ -448,3 +448,36 @@ def test_case_row_columns_follow_the_outcome(lipm_sweep: tuple[Path, SweepSummar
     row = case_row(case, outcome)
     assert row["case_id"] == case.case_id == outcome.name
     assert row["scenario_sha256"] == case.text_sha256
+
+
+@pytest.mark.parametrize("path", sorted((ROOT / "sweeps").glob("*.yaml")), ids=lambda p: p.name)
+def test_shipped_sweep_specs_load_and_expand(path: Path) -> None:
+    cases = expand_cases(load_sweep_spec(path))
+    assert cases, f"{path.name} expands to no case"
+    for case in cases[:3]:
+        case.scenario()  # each case document is a valid scenario
+
+
+def test_lateral_sides_spec_pushes_each_step_toward_both_feet() -> None:
+    """sweeps/walker_lateral_sides.yaml says +y is toward the stance foot in steps 2 and 4 and
+    toward the swinging foot in steps 3 and 5: check it against the base walk's plan."""
+    from walker_sim.core.footsteps import default_footholds
+    from walker_sim.scenario_convert import gait_params
+
+    cases = expand_cases(load_sweep_spec(ROOT / "sweeps" / "walker_lateral_sides.yaml"))
+    assert len(cases) == 192
+    gait = gait_params(cases[0].scenario().gait, 0.2, 0.1)
+    footholds = default_footholds(gait)
+    sides: dict[tuple[str, int, float], set[str]] = {}
+    for case in cases:
+        (push,) = case.scenario().pushes
+        assert push.force_n[0] == pytest.approx(0.0, abs=1e-9)
+        assert abs(push.force_n[1]) == pytest.approx(158.0)
+        step = push.start.step
+        swing_side = footholds[step - 1].side  # step i swings the foot from footholds[i - 1]
+        toward_left = push.force_n[1] > 0.0
+        toward = "swing" if toward_left == (swing_side == "left") else "stance"
+        sides.setdefault((case.controller, step, push.start.phase), set()).add(toward)
+        expected_swing_side = "right" if step % 2 == 0 else "left"
+        assert swing_side == expected_swing_side, (step, swing_side)
+    assert all(found == {"swing", "stance"} for found in sides.values())

@@ -1,0 +1,25 @@
+description: >-
+  Lateral (-y, toward the stance right foot) push of 0.35 x body weight (158 N) for 0.1 s at 50 % of the swing of step 3, rigid ground, eCPS on both axes, fixed footholds (ankle only). Measured here: it falls at 5.88 s (with step adjustment at 5.78 s). Of the 48 pushes toward the stance foot in sweeps/walker_lateral_sides.yaml (steps 2-5, early to late in the swing, each law) all fall with stepping and 47 with fixed footholds: the swing foot may not cross in front of the stance foot (the width limits). The same push toward the swinging foot, lateral_ecps_rigid_ankle.yaml, walks. docs/step_adjustment.md, "Lateral pushes on both sides".
+model: walker
+seed: 7
+gait:
+  steps: 6
+  step_length_m: 0.25
+  step_width_m: 0.205
+  step_period_s: 1.2
+  double_support_s: 0.36
+  initial_double_support_s: 1.2
+  final_stand_s: 3.0
+controller:
+  sagittal: {law: ecps}
+  lateral: {law: ecps}
+  step_adjustment: {enabled: false}
+walker:
+  ground: {kind: rigid}
+pushes:
+  - force_n: [0, -158, 0]
+    duration_s: 0.1
+    start: {step: 3, phase: 0.5}
+    body: pelvis
+expect:
+  fall: true

@@ -466,7 +466,7 @@ def test_lateral_sides_spec_pushes_each_step_toward_both_feet() -> None:
 
     cases = expand_cases(load_sweep_spec(ROOT / "sweeps" / "walker_lateral_sides.yaml"))
     assert len(cases) == 192
-    gait = gait_params(cases[0].scenario().gait, 0.2, 0.1)
+    gait = gait_params(cases[0].scenario().gait, 0.2, 0.1)  # the sole size plays no part here
     footholds = default_footholds(gait)
     sides: dict[tuple[str, int, float], set[str]] = {}
     for case in cases:

@@ -250,6 +250,8 @@ def test_reach_limits_are_checked() -> None:
         StepAdjustmentParams(dead_band_m=-1.0)
     with pytest.raises(InputError, match="max_reach_from_com_m"):
         StepAdjustmentParams(max_reach_from_com_m=0.0)
+    with pytest.raises(InputError, match="min_double_support_load"):
+        StepAdjustmentParams(min_double_support_load=0.5)
 
 
 def test_replanned_swing_is_continuous_holds_clearance_and_lands_at_rest() -> None:
@@ -423,15 +425,49 @@ def test_landing_earlier_is_what_saves_cpt_from_a_140_n_forward_push() -> None:
 def test_a_step_the_trailing_leg_can_follow_keeps_an_85_n_lateral_push() -> None:
     """85 N toward the swinging foot for 0.2 s at mid swing of step 3, eCPS in x, rigid ground,
     with stepping: with steps up to 0.45 m wide the trailing leg runs out of reach in the next
-    double support and the walk falls in the final stand; the 0.40 m default keeps it up."""
+    double support and the walk falls in the final stand; the 0.40 m default keeps it up. Both as
+    measured when the width was chosen (stop 18), without the double support's load share of
+    stop 20; with it, the 0.45 m walk is kept too (docs/step_adjustment.md)."""
     from walker_sim.analysis.push_recovery import PushCase, walker_survives
 
-    base = (Path(__file__).parents[1] / "scenarios/walker/nominal_ecpt_rigid.yaml").read_text()
-    wide = base.replace(
-        "controller:\n", "controller:\n  step_adjustment: {max_step_width_m: 0.45}\n", 1
-    )
-    assert wide != base
+    nominal = (Path(__file__).parents[1] / "scenarios/walker/nominal_ecpt_rigid.yaml").read_text()
+
+    def with_settings(settings: str) -> str:
+        text = nominal.replace(
+            "controller:\n", f"controller:\n  step_adjustment: {{{settings}}}\n", 1
+        )
+        assert text != nominal
+        return text
+
+    base = with_settings("min_double_support_load: 0.0")
+    wide = with_settings("max_step_width_m: 0.45, min_double_support_load: 0.0")
     case = PushCase("ecps", "rigid", "lateral", stepping=True)
     assert StepAdjustmentParams().max_step_width_m == pytest.approx(0.40)
     assert walker_survives(base, case, 85.0)
     assert not walker_survives(wide, case, 85.0)
+    assert walker_survives(with_settings("max_step_width_m: 0.45"), case, 85.0)
+
+
+@pytest.mark.slow
+def test_keeping_both_feet_loaded_after_a_moved_landing_saves_the_lateral_cpt_push() -> None:
+    """The IHMC-style lateral push (158 N, 0.1 s, mid swing of step 3, toward the swinging foot),
+    CPT, rigid ground, with stepping: with the ZMP free to go onto the trailing foot in the
+    double support after the wide landing, the new foot lifts and the walk falls; with each foot
+    carrying at least 15 % it walks on to its stop."""
+    path = Path(__file__).parents[1] / "scenarios/push_recovery/lateral_cpt_rigid_stepping.yaml"
+    text = path.read_text()
+    free = text.replace(
+        "step_adjustment: {enabled: true}",
+        "step_adjustment: {enabled: true, min_double_support_load: 0.0}",
+    )
+    assert free != text
+    assert StepAdjustmentParams().min_double_support_load == pytest.approx(0.15)
+    kept, _ = run_scenario(
+        LoadedScenario(parse_scenario(text, str(path), "kept"), None, text), None
+    )
+    assert not kept.fell, kept.fall_reason
+    assert kept.arrived
+    lost, _ = run_scenario(
+        LoadedScenario(parse_scenario(free, str(path), "free"), None, free), None
+    )
+    assert lost.fell

@@ -9,6 +9,7 @@ import pytest
 
 from walker_sim.core.zmp import (
     SupportPolygon,
+    clamp_load_share_xy_m,
     convex_hull_xy_m,
     foot_rectangle_xy_m,
     project_onto_polygon,
@@ -106,3 +107,34 @@ def test_hull_drops_interior_points_and_rejects_degenerate() -> None:
         convex_hull_xy_m([(0, 0), (1, 1), (2, 2)])
     with pytest.raises(InputError, match="foot size must be positive"):
         foot_rectangle_xy_m((0, 0), 0.0, 0.1)
+
+
+@pytest.mark.parametrize(
+    ("point", "expected"),
+    [
+        # On the trailing foot (share 0) and beyond it: moved to share 0.15 along the line.
+        ((0.0, -0.1), (0.0, -0.1 + 0.15 * 0.4)),
+        ((0.0, -0.3), (0.0, -0.1 + 0.15 * 0.4)),
+        # Beyond the leading foot: share 0.85.
+        ((0.0, 0.5), (0.0, -0.1 + 0.85 * 0.4)),
+        # Inside the allowed band: untouched; the offset across the line is kept.
+        ((0.02, 0.1), (0.02, 0.1)),
+        ((0.05, -0.2), (0.05, -0.1 + 0.15 * 0.4)),
+    ],
+)
+def test_load_share_clamp_keeps_each_foot_loaded(
+    point: tuple[float, float], expected: tuple[float, float]
+) -> None:
+    trailing, leading = (0.0, -0.1), (0.0, 0.3)
+    assert clamp_load_share_xy_m(*point, trailing, leading, 0.15) == pytest.approx(expected)
+
+
+def test_load_share_clamp_on_a_diagonal_line_and_degenerate_feet() -> None:
+    trailing, leading = (0.0, 0.0), (0.3, 0.4)  # 0.5 m apart
+    x, y = clamp_load_share_xy_m(-0.1, 0.0, trailing, leading, 0.2)  # share -0.12
+    share = (x * 0.3 + y * 0.4) / 0.25
+    assert share == pytest.approx(0.2)
+    # the move is along the line: the cross-line offset of the input is kept
+    assert (x * 0.4 - y * 0.3) == pytest.approx(-0.1 * 0.4)
+    assert clamp_load_share_xy_m(0.1, 0.2, (0.5, 0.5), (0.5, 0.5), 0.2) == (0.1, 0.2)
+    assert clamp_load_share_xy_m(0.1, 0.2, trailing, leading, 0.0) == pytest.approx((0.1, 0.2))

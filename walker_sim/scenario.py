@@ -131,6 +131,12 @@ class StepAdjustmentConfig(StrictModel):
     """An earlier touchdown is never less than this far ahead."""
     max_swing_speed_m_s: Annotated[float, Field(gt=0.0, le=10.0, allow_inf_nan=False)] = 1.0
     """Nor so early that the swing foot must average more than this to its landing point."""
+    min_double_support_load: Annotated[float, Field(ge=0.0, lt=0.5, allow_inf_nan=False)] = 0.15
+    """In the double support after a landing that a prediction moved, each foot carries at least
+    this share of the weight (the desired ZMP is kept between the feet; 0: not at all). Without
+    it CPT, whose gain is about 5, put the ZMP on the trailing foot after a wide landing, the new
+    foot lifted, and 6 of 12 lateral pushes that the ankle alone survives fell; with it forward
+    thresholds with stepping drop in some cells (docs/step_adjustment.md)."""
     max_extra_steps: Annotated[int, Field(ge=0, le=20, multiple_of=2)] = 0
     """End of the walk (needs `enabled`): when the CP runs away outside the final support, add a
     capture step towards it and a step that brings the other foot beside (two steps each time),

@@ -1,6 +1,6 @@
 description: >-
   Forward (+x) push of 100 N for 0.2 s, 20 N s, 0.6 s into the final stand (both feet down after the
-  last step), rigid ground, CPT on both axes, with online step adjustment and up to two end-of-walk extra steps (a capture step and a closing step). Measured here: it falls; without the extra steps it falls.
+  last step), rigid ground, CPT on both axes, with online step adjustment and up to two end-of-walk extra steps (a capture step and a closing step). Measured here: it comes to rest (it fell before stop 20, when the double support after the moved capture step let CPT put the ZMP on the trailing foot); without the extra steps it falls.
 model: walker
 seed: 7
 gait:
@@ -23,4 +23,4 @@ pushes:
     start: {time_s: 9.0}
     body: pelvis
 expect:
-  fall: true
+  fall: false

@@ -1,6 +1,6 @@
 description: >-
   Forward (+x) push of 100 N for 0.2 s, 20 N s, 0.6 s into the final stand (both feet down after the
-  last step), rigid ground, CPT on both axes, with online step adjustment, the walk ending with its planned steps. Measured here: it falls; with extra steps it falls.
+  last step), rigid ground, CPT on both axes, with online step adjustment, the walk ending with its planned steps. Measured here: it falls; with extra steps it comes to rest.
 model: walker
 seed: 7
 gait:

@@ -1,5 +1,5 @@
 description: >-
-  Forward (+x) push of 40 N lasting 0.7 of the swing (0.59 s from 15 % of the swing of step 3), 23.6 N s, lawn ground, CPT on both axes, fixed footholds (ankle only). Measured here: it walks on without stepping; with stepping it falls.
+  Forward (+x) push of 40 N lasting 0.7 of the swing (0.59 s from 15 % of the swing of step 3), 23.6 N s, lawn ground, CPT on both axes, fixed footholds (ankle only). Measured here: it walks on without stepping; with stepping it walks too.
 model: walker
 seed: 7
 gait:

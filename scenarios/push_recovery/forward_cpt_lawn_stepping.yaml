@@ -1,5 +1,5 @@
 description: >-
-  Forward (+x) push of 40 N lasting 0.7 of the swing (0.59 s from 15 % of the swing of step 3), 23.6 N s, lawn ground, CPT on both axes, with online step adjustment. Measured here: it falls even with stepping.
+  Forward (+x) push of 40 N lasting 0.7 of the swing (0.59 s from 15 % of the swing of step 3), 23.6 N s, lawn ground, CPT on both axes, with online step adjustment. Measured here: it walks on to its planned stop (it fell before stop 20, when the double support after a moved landing let CPT put the ZMP on the trailing foot; docs/step_adjustment.md).
 model: walker
 seed: 7
 gait:
@@ -22,4 +22,4 @@ pushes:
     start: {step: 3, phase: 0.15}
     body: pelvis
 expect:
-  fall: true
+  fall: false

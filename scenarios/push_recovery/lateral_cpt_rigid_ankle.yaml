@@ -1,5 +1,5 @@
 description: >-
-  Lateral (+y, toward the swinging left foot) push of 0.35 x body weight (158 N) for 0.1 s at 50 % of the swing of step 3, rigid ground, CPT on both axes, fixed footholds (ankle only). Measured here: it walks on without stepping; with stepping it falls.
+  Lateral (+y, toward the swinging left foot) push of 0.35 x body weight (158 N) for 0.1 s at 50 % of the swing of step 3, rigid ground, CPT on both axes, fixed footholds (ankle only). Measured here: it walks on without stepping; with stepping it walks too.
 model: walker
 seed: 7
 gait:

@@ -1,5 +1,5 @@
 description: >-
-  Lateral (+y, toward the swinging left foot) push of 0.35 x body weight (158 N) for 0.1 s at 50 % of the swing of step 3, rigid ground, CPT on both axes, with online step adjustment. Measured here: it falls even with stepping.
+  Lateral (+y, toward the swinging left foot) push of 0.35 x body weight (158 N) for 0.1 s at 50 % of the swing of step 3, rigid ground, CPT on both axes, with online step adjustment. Measured here: it walks on to its planned stop (it fell before stop 20, when the double support after the moved landing let CPT put the ZMP on the trailing foot; docs/step_adjustment.md).
 model: walker
 seed: 7
 gait:
@@ -22,4 +22,4 @@ pushes:
     start: {step: 3, phase: 0.5}
     body: pelvis
 expect:
-  fall: true
+  fall: false

@@ -131,6 +131,7 @@ def step_adjustment_params(
         min_retimed_time_left_s=config.min_retimed_time_left_s,
         max_swing_speed_m_s=config.max_swing_speed_m_s,
         max_extra_steps=config.max_extra_steps,
+        min_double_support_load=config.min_double_support_load,
     )
 
 
@@ -238,6 +239,7 @@ class WalkerRun:
         self._stance_yaw0_rad = 0.0
         self._stance_turn_reported = False
         self._adjustments_reported = 0
+        self._load_held_segment = -1  # the segment of the last double_support_load_held event
         self.monitor = _Monitor()
         self.profile = profile
         self.controller.timed = profile
@@ -323,6 +325,19 @@ class WalkerRun:
                 last_segment = sample.segment_index
             self._touchdowns(t_s, est)
             adjuster = controller.step_adjuster
+            if (
+                adjuster is not None
+                and controller.output.load_share_held
+                and self._load_held_segment != last_segment
+            ):
+                self._load_held_segment = last_segment
+                self._event(
+                    t_s,
+                    "double_support_load_held",
+                    "after a moved landing the desired ZMP is kept where each foot carries at "
+                    f"least {adjuster.params.min_double_support_load:.0%} of the weight",
+                    segment=int(controller.plan.segments[sample.segment_index].index),
+                )
             if adjuster is not None and len(adjuster.adjustments) > self._adjustments_reported:
                 self._adjustment_events(adjuster)
                 self._extend_run(controller.plan.duration_s)

@@ -59,6 +59,18 @@ the ground, made forward-adjusted feet strike the ground short of their target, 
 before it, and 0.1 to 0.17 s early: a foot moving fast near the ground catches it. Settling
 0.1 s before touchdown instead of 0.05 s let a pushed robot wait longer for its foot: CPT's
 forward threshold with stepping was 85 N instead of 125 N with the stance-foot reach alone.)
+
+In the double support after a landing that a prediction moved, the desired ZMP is kept where
+each foot carries at least ``min_double_support_load`` of the weight (a foot's share being the
+ZMP's place on the line between the two foot centres, as in the gravity feedforward); minimum
+normal forces per contact are what force-controlled walkers put in their QP for the same
+reason. Without it a wide adjusted step went wrong under CPT (gain E/(E − 1) ≈ 5 on the CP
+error): touching down with the CP a few centimetres behind its re-planned reference, CPT put the
+ZMP on the trailing foot's outer edge; the new foot, 0.40 m away on a leg near full stretch,
+carried nothing and lifted 1-2 cm; the CP overshot past it while the ZMP could not yet be put
+there, and 6 of 12 lateral 0.35 BW pushes that the ankle alone survives fell. Bounding only the
+landed foot's share lost the traced CPT walk again; bounding both costs some forward thresholds
+(CPS with stepping on rigid ground: 140 to 115 N). docs/step_adjustment.md has the figures.
 """
 
 from __future__ import annotations
@@ -116,6 +128,9 @@ class StepAdjustmentParams:
     extra_step_growth_m: float = 0.01  # ... and has gone this much farther out since it left
     extra_step_transfer_s: float = 0.15  # double support before the capture step lifts its foot
     extra_step_swing_s: float = 0.5  # and its swing
+    # In the double support after a landing that a prediction moved, each foot carries at least
+    # this share of the weight: the desired ZMP is kept between the feet (0: not at all).
+    min_double_support_load: float = 0.15
 
     def __post_init__(self) -> None:
         if self.max_reach_from_com_m is not None and not (
@@ -183,6 +198,12 @@ class StepAdjustmentParams:
                     f"StepAdjustmentParams.{name} = {value!r} is invalid: expected a finite "
                     "number > 0"
                 )
+        value = self.min_double_support_load
+        if not (math.isfinite(value) and 0.0 <= value < 0.5):
+            raise InputError(
+                f"StepAdjustmentParams.min_double_support_load = {value!r} is invalid: expected "
+                "a finite number in [0, 0.5)"
+            )
         if self.min_step_width_m > self.max_step_width_m:
             raise InputError(
                 f"StepAdjustmentParams: min_step_width_m ({self.min_step_width_m}) must not exceed "
@@ -655,6 +676,11 @@ class StepAdjuster:
             time_left,
             error,
         )
+
+    def landing_was_moved(self, foothold_index: int) -> bool:
+        """Whether a prediction moved the foothold ``foothold_index`` (the double support after
+        it then keeps both feet loaded, ``min_double_support_load``)."""
+        return foothold_index in self._moved
 
     @property
     def wants_extra_steps(self) -> bool:

@@ -32,7 +32,7 @@ from walker_sim.core.capture_point import (
     law_step_time_s,
 )
 from walker_sim.core.footsteps import FootstepPlan, Segment
-from walker_sim.core.zmp import SupportPolygon, foot_rectangle_xy_m
+from walker_sim.core.zmp import SupportPolygon, clamp_load_share_xy_m, foot_rectangle_xy_m
 from walker_sim.errors import InputError
 from walker_sim.ik.walker_ik import WalkerIKParams, make_walker_ik
 from walker_sim.ik.wbik import IntegrationMode
@@ -79,6 +79,7 @@ class ControlOutput:
     com_command_m: NDArray[np.float64]
     saturated: bool = False
     zmp_margin_m: float = 0.0
+    load_share_held: bool = False  # the ZMP was kept between the feet (min_double_support_load)
 
 
 class WalkingController:
@@ -224,7 +225,25 @@ class WalkingController:
             px, py = law.zmp_desired_xy_m
             out.cp_target_xy_m[0], out.cp_target_xy_m[1] = law.cp_target_xy_m
         polygon = self._support_polygon(sample, est)
-        ax, ay = polygon.project_point(px, py)
+        qx, qy = px, py
+        if (
+            adjuster is not None
+            and sample.swing_foot < 0
+            and segment.kind == "step"
+            and adjuster.params.min_double_support_load > 0.0
+            and adjuster.landing_was_moved(segment.index)
+        ):
+            # After a moved (often wide) landing, a ZMP on the trailing foot leaves the new foot
+            # unloaded and lifting; the ZMP could then not be put on it (step_adjustment docs).
+            qx, qy = clamp_load_share_xy_m(
+                px,
+                py,
+                self.plan.footholds[segment.index - 1].position_xy_m,
+                self.plan.footholds[segment.index].position_xy_m,
+                adjuster.params.min_double_support_load,
+            )
+        out.load_share_held = qx != px or qy != py
+        ax, ay = polygon.project_point(qx, qy)
         out.zmp_desired_xy_m[0], out.zmp_desired_xy_m[1] = px, py
         out.zmp_applied_xy_m[0], out.zmp_applied_xy_m[1] = ax, ay
         out.saturated = (ax - px) ** 2 + (ay - py) ** 2 > 1e-18

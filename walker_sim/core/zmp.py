@@ -158,6 +158,30 @@ class SupportPolygon:
         return (x_m, y_m) if inside else best
 
 
+def clamp_load_share_xy_m(
+    x_m: float,
+    y_m: float,
+    trailing_xy_m: tuple[float, float],
+    leading_xy_m: tuple[float, float],
+    min_share: float,
+) -> tuple[float, float]:
+    """The ZMP (x, y) moved along the line between two foot centres until each foot carries at
+    least ``min_share`` of the weight.
+
+    The share is the ZMP's position along that line, 0 at the trailing foot's centre and 1 at
+    the leading one's (the planned load split of a double support, as in the gravity
+    feedforward): the result has share in [min_share, 1 − min_share]; its offset across the
+    line is kept. Feet at the same point leave the ZMP where it is.
+    """
+    ux, uy = leading_xy_m[0] - trailing_xy_m[0], leading_xy_m[1] - trailing_xy_m[1]
+    length2 = ux * ux + uy * uy
+    if length2 <= 0.0:
+        return x_m, y_m
+    share = ((x_m - trailing_xy_m[0]) * ux + (y_m - trailing_xy_m[1]) * uy) / length2
+    clamped = min(max(share, min_share), 1.0 - min_share)
+    return x_m + (clamped - share) * ux, y_m + (clamped - share) * uy
+
+
 def project_onto_polygon(point_xy_m: ArrayLike, vertices_xy_m: ArrayLike) -> FloatArray:
     """Closest point of the convex polygon ``vertices_xy_m`` to ``point_xy_m`` (2,)."""
     return SupportPolygon.from_vertices(vertices_xy_m).project(np.asarray(point_xy_m, dtype=float))

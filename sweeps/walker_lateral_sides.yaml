@@ -1,7 +1,8 @@
 # The lateral push of the IHMC-style tests (0.35 x body weight = 158 N for 0.1 s) on both sides,
 # early, mid and late in the swing of steps 2-5, under each law with fixed footholds and with
 # online step adjustment, rigid ground: 8 controllers x 4 steps x 3 phases x 2 directions = 192
-# cases (11.7 min on 2 workers on a host where bare MuJoCo takes 33 us per tick). Steps 2 and 4
+# cases (9.6 min on 2 workers at stop 20; 11.7 min on a host where bare MuJoCo took 33 us per
+# tick). Steps 2 and 4
 # swing the right foot, steps 3 and 5 the left: +y (90 deg) is toward the stance foot in steps 2
 # and 4 and toward the swinging foot in steps 3 and 5.
 # Results: docs/step_adjustment.md, "Lateral pushes on both sides".

@@ -32,7 +32,12 @@ from walker_sim.core.capture_point import (
     law_step_time_s,
 )
 from walker_sim.core.footsteps import FootstepPlan, Segment
-from walker_sim.core.zmp import SupportPolygon, clamp_load_share_xy_m, foot_rectangle_xy_m
+from walker_sim.core.zmp import (
+    SupportPolygon,
+    clamp_load_share_xy_m,
+    foot_rectangle_xy_m,
+    share_along_xy,
+)
 from walker_sim.errors import InputError
 from walker_sim.ik.walker_ik import WalkerIKParams, make_walker_ik
 from walker_sim.ik.wbik import IntegrationMode
@@ -425,12 +430,10 @@ class WalkingController:
         lies between the feet. Not the measured forces, which would feed back positively."""
         left = self.plan.footholds[sample.foot_foothold[0]].position_xy_m
         right = self.plan.footholds[sample.foot_foothold[1]].position_xy_m
-        dx, dy = left[0] - right[0], left[1] - right[1]
-        length2 = dx * dx + dy * dy
-        if length2 <= 0.0:
+        share = share_along_xy(float(zmp_xy_m[0]), float(zmp_xy_m[1]), right, left)
+        if share is None:
             return 0.5, 0.5
-        alpha = ((zmp_xy_m[0] - right[0]) * dx + (zmp_xy_m[1] - right[1]) * dy) / length2
-        alpha = min(max(alpha, 0.0), 1.0)
+        alpha = min(max(share, 0.0), 1.0)
         return alpha, 1.0 - alpha
 
     def ik_com_position_m(self) -> NDArray[np.float64]:

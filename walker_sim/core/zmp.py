@@ -158,6 +158,20 @@ class SupportPolygon:
         return (x_m, y_m) if inside else best
 
 
+def share_along_xy(
+    x_m: float, y_m: float, from_xy_m: tuple[float, float], to_xy_m: tuple[float, float]
+) -> float | None:
+    """Where (x, y) lies along the line from ``from_xy_m`` to ``to_xy_m``: 0 at the first point,
+    1 at the second, unbounded beyond them (None when the two points coincide). With the two
+    foot centres of a double support, the share of the weight on the second foot that a ZMP
+    there implies."""
+    ux, uy = to_xy_m[0] - from_xy_m[0], to_xy_m[1] - from_xy_m[1]
+    length2 = ux * ux + uy * uy
+    if length2 <= 0.0:
+        return None
+    return ((x_m - from_xy_m[0]) * ux + (y_m - from_xy_m[1]) * uy) / length2
+
+
 def clamp_load_share_xy_m(
     x_m: float,
     y_m: float,
@@ -173,12 +187,11 @@ def clamp_load_share_xy_m(
     feedforward): the result has share in [min_share, 1 − min_share]; its offset across the
     line is kept. Feet at the same point leave the ZMP where it is.
     """
-    ux, uy = leading_xy_m[0] - trailing_xy_m[0], leading_xy_m[1] - trailing_xy_m[1]
-    length2 = ux * ux + uy * uy
-    if length2 <= 0.0:
+    share = share_along_xy(x_m, y_m, trailing_xy_m, leading_xy_m)
+    if share is None:
         return x_m, y_m
-    share = ((x_m - trailing_xy_m[0]) * ux + (y_m - trailing_xy_m[1]) * uy) / length2
     clamped = min(max(share, min_share), 1.0 - min_share)
+    ux, uy = leading_xy_m[0] - trailing_xy_m[0], leading_xy_m[1] - trailing_xy_m[1]
     return x_m + (clamped - share) * ux, y_m + (clamped - share) * uy
 
 

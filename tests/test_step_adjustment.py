@@ -471,3 +471,31 @@ def test_keeping_both_feet_loaded_after_a_moved_landing_saves_the_lateral_cpt_pu
         LoadedScenario(parse_scenario(free, str(path), "free"), None, free), None
     )
     assert lost.fell
+
+
+@pytest.mark.slow
+def test_keeping_both_feet_loaded_in_the_final_stand_brings_the_pushed_cpt_walk_to_rest() -> None:
+    """The IHMC-style lateral push moved to the last step (158 N, 0.1 s, mid swing of step 6),
+    CPT, rigid ground, stepping: the last landing is moved, and with the load share held in the
+    final stand the walk comes to rest; without it CPT rocks from foot to foot to the end."""
+    path = (
+        Path(__file__).parents[1]
+        / "scenarios/push_recovery/last_step_lateral_cpt_rigid_extra_steps.yaml"
+    )
+    text = path.read_text()
+    free = text.replace(
+        "step_adjustment: {enabled: true, max_extra_steps: 2}",
+        "step_adjustment: {enabled: true, max_extra_steps: 2, final_stand_load_share: false}",
+    )
+    assert free != text
+    rest, verdict = run_scenario(
+        LoadedScenario(parse_scenario(text, str(path), "kept"), None, text), None
+    )
+    assert verdict.passed, verdict.mismatches
+    assert any("double_support_load_held" in e and "final stand" in e for e in rest.events)
+    assert rest.metrics["final_com_speed_m_s"] < 0.02
+    rocking, _ = run_scenario(
+        LoadedScenario(parse_scenario(free, str(path), "free"), None, free), None
+    )
+    assert not rocking.fell
+    assert rocking.metrics["final_com_speed_m_s"] > 0.1

@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import mujoco
 import numpy as np
 import pytest
 
-from walker_sim.control.estimator import GroundTruth, KinematicEstimator
+from walker_sim.control.estimator import GroundTruth, KinematicEstimator, StateEstimate
 from walker_sim.control.gravity_feedforward import GravityFeedforward
 from walker_sim.control.zmp_control import ZmpController
 from walker_sim.core.lipm import lipm_omega_per_s
@@ -144,6 +145,7 @@ expect: {fall: true}
     assert run.monitor_every == 1 and run.monitor.saturated_ticks > 0
     saturated_s = outcome.metrics["zmp_saturated_time_s"]
     assert saturated_s == pytest.approx(run.monitor.saturated_ticks * 0.02)
+    assert outcome.fell and "final_com_speed_m_s" not in outcome.metrics
 
 
 _ONE_STEP = """\
@@ -152,6 +154,31 @@ gait: {steps: 1, step_period_s: 1.2, double_support_s: 0.36, initial_double_supp
        final_stand_s: 0.4}
 expect: {fall: false}
 """
+
+
+def test_final_com_speed_is_the_largest_true_com_speed_of_the_last_half_second() -> None:
+    """The rest metric: the true CoM's horizontal speed sampled at 100 Hz, the largest of the
+    last 0.5 s (50 samples) of a walk that ran to its end; a fall has none."""
+    from walker_sim.control.scenario_run import prepare_walker_run
+
+    text = _ONE_STEP.replace("final_stand_s: 0.4", "final_stand_s: 1.5")
+    assert text != _ONE_STEP
+    scenario = parse_scenario(text, "one_step.yaml", "one_step")
+    run = prepare_walker_run(LoadedScenario(scenario, None, text))
+    speeds: list[float] = []
+    monitor = run._monitor
+
+    def watched(truth: StateEstimate) -> None:
+        speeds.append(math.hypot(truth.com_vel_m_s[0], truth.com_vel_m_s[1]))
+        monitor(truth)
+
+    run._monitor = watched  # type: ignore[method-assign]
+    outcome = run.run(None)
+    assert not outcome.fell
+    assert len(speeds) == run.monitor.samples > 50
+    assert outcome.metrics["final_com_speed_m_s"] == max(speeds[-50:])
+    # The window is the end of the walk, where the robot stands, not its fastest moment.
+    assert outcome.metrics["final_com_speed_m_s"] < 0.02 < max(speeds)
 
 
 def test_servo_targets_move_linearly_over_a_long_control_period() -> None:

@@ -12,6 +12,7 @@ from walker_sim.core.zmp import (
     clamp_load_share_xy_m,
     convex_hull_xy_m,
     foot_rectangle_xy_m,
+    load_share_bound_for_cp,
     project_onto_polygon,
     project_points_onto_polygon,
 )
@@ -127,6 +128,25 @@ def test_load_share_clamp_keeps_each_foot_loaded(
 ) -> None:
     trailing, leading = (0.0, -0.1), (0.0, 0.3)
     assert clamp_load_share_xy_m(*point, trailing, leading, 0.15) == pytest.approx(expected)
+
+
+@pytest.mark.parametrize(
+    ("cp", "bound"),
+    [
+        ((0.0, 0.1), 0.15),  # the middle of the stand
+        ((0.03, -0.04), 0.15),  # share 0.15: the band's edge, still held
+        ((0.0, 0.24), 0.15),  # share 0.85
+        ((0.0, 0.26), 0.0),  # share 0.9: only a ZMP beyond the CP takes it back
+        ((0.0, -0.1), 0.0),  # on the trailing foot's centre
+        ((0.0, 0.5), 0.0),  # beyond the leading foot
+    ],
+)
+def test_final_stand_bound_gives_way_to_a_cp_beyond_the_shares(
+    cp: tuple[float, float], bound: float
+) -> None:
+    trailing, leading = (0.0, -0.1), (0.0, 0.3)
+    assert load_share_bound_for_cp(cp, trailing, leading, 0.15) == bound
+    assert load_share_bound_for_cp(cp, (0.2, 0.2), (0.2, 0.2), 0.15) == 0.0  # feet together
 
 
 def test_load_share_clamp_on_a_diagonal_line_and_degenerate_feet() -> None:

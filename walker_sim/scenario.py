@@ -137,6 +137,10 @@ class StepAdjustmentConfig(StrictModel):
     it CPT, whose gain is about 5, put the ZMP on the trailing foot after a wide landing, the new
     foot lifted, and 6 of 12 lateral pushes that the ankle alone survives fell; with it forward
     thresholds with stepping drop in some cells (docs/step_adjustment.md)."""
+    final_stand_load_share: bool = True
+    """The same share in the final stand after a moved last landing, while the measured CP lies
+    between the shares (a CP beyond them needs the ZMP beyond it, and the bound gives way).
+    Without it CPT rocked from foot to foot for the whole final stand after a pushed last step."""
     max_extra_steps: Annotated[int, Field(ge=0, le=20, multiple_of=2)] = 0
     """End of the walk (needs `enabled`): when the CP runs away outside the final support, add a
     capture step towards it and a step that brings the other foot beside (two steps each time),
@@ -308,6 +312,7 @@ MetricName = Literal[
     "rms_zmp_adjustment_m",
     "zmp_saturated_time_s",
     "min_zmp_margin_m",
+    "final_com_speed_m_s",
 ]
 METRIC_NAMES: tuple[str, ...] = typing.get_args(MetricName)
 

@@ -1,5 +1,5 @@
 description: >-
-  Forward (+x) push of 40 N lasting 0.7 of the swing (0.59 s from 15 % of the swing of step 6, the last step), 23.6 N s, rigid ground, CPS on both axes, online step adjustment and up to two end-of-walk extra steps. Measured here: it stays up through the 3 s final stand, 0.06 m off its planned stop (the extra steps do not fire); with fixed footholds it falls.
+  Forward (+x) push of 40 N lasting 0.7 of the swing (0.59 s from 15 % of the swing of step 6, the last step), 23.6 N s, rigid ground, CPS on both axes, online step adjustment and up to two end-of-walk extra steps. Measured here: it stays up through the 3 s final stand, 0.07 m off its planned stop and still settling (final CoM speed 0.05 m/s: CPS kicks the ZMP at the end of each virtual step of the final stand; the extra steps do not fire); with fixed footholds it falls.
 model: walker
 seed: 7
 gait:

@@ -1,5 +1,5 @@
 description: >-
-  Lateral (-y, toward the swinging right foot) push of 0.35 x body weight (158 N) for 0.1 s at 50 % of the swing of step 6, the last step, lawn ground, CPS on both axes, fixed footholds (ankle only). Measured here: it walks and comes to rest; with online step adjustment it falls (see the _extra_steps twin).
+  Lateral (-y, toward the swinging right foot) push of 0.35 x body weight (158 N) for 0.1 s at 50 % of the swing of step 6, the last step, lawn ground, CPS on both axes, fixed footholds (ankle only). Measured here: it stays up and ends at its planned stop, still settling (final CoM speed 0.05 m/s: CPS kicks the ZMP at the end of each virtual step of the final stand); with online step adjustment it falls (see the _extra_steps twin).
 model: walker
 seed: 7
 gait:

@@ -1,5 +1,5 @@
 description: >-
-  Lateral (-y, toward the swinging right foot) push of 0.35 x body weight (158 N) for 0.1 s at 50 % of the swing of step 6, the last step, lawn ground, CPS on both axes, online step adjustment and up to two end-of-walk extra steps. Measured here: it falls at 10.9 s: the last step, sent outward to the 0.40 m width limit, lands 0.14 m inward and 0.15 m short of it; the extra steps fire, the capture step is down at 9.9 s and the robot falls in the closing step. With fixed footholds it comes to rest. A loss that stepping causes, kept as it is.
+  Lateral (-y, toward the swinging right foot) push of 0.35 x body weight (158 N) for 0.1 s at 50 % of the swing of step 6, the last step, lawn ground, CPS on both axes, online step adjustment and up to two end-of-walk extra steps. Measured here: it falls at 11.0 s: the last step, sent outward to the 0.40 m width limit, lands 0.14 m inward and 0.15 m short of it; the extra steps fire, the capture step is down at 9.9 s and the robot falls in the closing step. With fixed footholds it stays up, at its planned stop. A loss that stepping causes, kept as it is.
 model: walker
 seed: 7
 gait:

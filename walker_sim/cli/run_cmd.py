@@ -62,6 +62,7 @@ def _summary_line(outcome: RunOutcome, verdict: Verdict) -> str:
     m = outcome.metrics
     shown = [
         ("final_position_error_m", "final pos err {:.3f} m"),
+        ("final_com_speed_m_s", "final CoM speed {:.3f} m/s"),
         ("rms_cp_error_m", "RMS CP err {:.4f} m"),
         ("max_cp_error_m", "max CP err {:.4f} m"),
         ("peak_zmp_adjustment_m", "peak ZMP adj {:.4f} m"),

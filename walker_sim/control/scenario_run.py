@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -45,6 +46,8 @@ STAGES = (
     "logging",
 )
 MONITOR_PERIOD_S = 0.01  # metrics are sampled at 100 Hz, whatever the log rate
+#: The end of a walk over which ``final_com_speed_m_s`` takes the true CoM's largest speed [s].
+REST_WINDOW_S = 0.5
 # A stance sole that turns on the ground by more than this in one single support is reported (an
 # event). Nominal steps turn it by less than 0.01 rad; a capture step taken with the CP beyond the
 # stance sole's corner turned it by up to 0.65 rad (docs/step_adjustment.md).
@@ -74,6 +77,8 @@ class _Monitor:
     ticks: int = 0
     min_margin: float = math.inf
     events: list[str] = field(default_factory=list)
+    # Horizontal speed of the true CoM [m/s], the samples of the last REST_WINDOW_S.
+    recent_com_speed_m_s: deque[float] = field(default_factory=deque)
 
 
 def _polygon_margin_m(polygon: object, x: float, y: float) -> float:
@@ -132,6 +137,7 @@ def step_adjustment_params(
         max_swing_speed_m_s=config.max_swing_speed_m_s,
         max_extra_steps=config.max_extra_steps,
         min_double_support_load=config.min_double_support_load,
+        final_stand_load_share=config.final_stand_load_share,
     )
 
 
@@ -240,7 +246,9 @@ class WalkerRun:
         self._stance_turn_reported = False
         self._adjustments_reported = 0
         self._load_held_segment = -1  # the segment of the last double_support_load_held event
-        self.monitor = _Monitor()
+        self.monitor = _Monitor(
+            recent_com_speed_m_s=deque(maxlen=max(1, round(REST_WINDOW_S / self.monitor_period_s)))
+        )
         self.profile = profile
         self.controller.timed = profile
         # Per-tick seconds in each of STAGES (profile runs only).
@@ -331,12 +339,14 @@ class WalkerRun:
                 and self._load_held_segment != last_segment
             ):
                 self._load_held_segment = last_segment
+                held_in = controller.plan.segments[sample.segment_index]
+                where = " in the final stand" if held_in.kind == "final_stand" else ""
                 self._event(
                     t_s,
                     "double_support_load_held",
                     "after a moved landing the desired ZMP is kept where each foot carries at "
-                    f"least {adjuster.params.min_double_support_load:.0%} of the weight",
-                    segment=int(controller.plan.segments[sample.segment_index].index),
+                    f"least {adjuster.params.min_double_support_load:.0%} of the weight{where}",
+                    segment=int(held_in.index),
                 )
             if adjuster is not None and len(adjuster.adjustments) > self._adjustments_reported:
                 self._adjustment_events(adjuster)
@@ -534,6 +544,7 @@ class WalkerRun:
             out.zmp_applied_xy_m[0] - s.zmp_ref_xy_m[0], out.zmp_applied_xy_m[1] - s.zmp_ref_xy_m[1]
         )
         mon.samples += 1
+        mon.recent_com_speed_m_s.append(math.hypot(truth.com_vel_m_s[0], truth.com_vel_m_s[1]))
         mon.cp_error_sq_sum += cp_err * cp_err
         mon.cp_error_max = max(mon.cp_error_max, cp_err)
         mon.zmp_adj_sq_sum += adj * adj
@@ -594,6 +605,8 @@ class WalkerRun:
             # Not a fall: a finished walk that stops off its plan is reported as not arrived and
             # judged against the scenario's arrival expectation.
             metrics["final_position_error_m"] = final_error
+            if finished and mon.recent_com_speed_m_s:
+                metrics["final_com_speed_m_s"] = max(mon.recent_com_speed_m_s)
             arrived = final_error <= self.scenario.fall.final_position_tolerance_m
         return RunOutcome(
             name=self.scenario.name,

@@ -131,6 +131,9 @@ class StepAdjustmentParams:
     # In the double support after a landing that a prediction moved, each foot carries at least
     # this share of the weight: the desired ZMP is kept between the feet (0: not at all).
     min_double_support_load: float = 0.15
+    # ... and in the final stand after a moved last landing, while the measured CP is itself
+    # between those shares (a CP beyond them needs the ZMP beyond it).
+    final_stand_load_share: bool = True
 
     def __post_init__(self) -> None:
         if self.max_reach_from_com_m is not None and not (
@@ -679,7 +682,8 @@ class StepAdjuster:
 
     def landing_was_moved(self, foothold_index: int) -> bool:
         """Whether a prediction moved the foothold ``foothold_index`` (the double support after
-        it then keeps both feet loaded, ``min_double_support_load``)."""
+        it, and the final stand after a moved last landing, then keep both feet loaded,
+        ``min_double_support_load``)."""
         return foothold_index in self._moved
 
     @property

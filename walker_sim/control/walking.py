@@ -36,6 +36,7 @@ from walker_sim.core.zmp import (
     SupportPolygon,
     clamp_load_share_xy_m,
     foot_rectangle_xy_m,
+    load_share_bound_for_cp,
     share_along_xy,
 )
 from walker_sim.errors import InputError
@@ -234,19 +235,26 @@ class WalkingController:
         if (
             adjuster is not None
             and sample.swing_foot < 0
-            and segment.kind == "step"
             and adjuster.params.min_double_support_load > 0.0
+            and (
+                segment.kind == "step"
+                or (segment.kind == "final_stand" and adjuster.params.final_stand_load_share)
+            )
             and adjuster.landing_was_moved(segment.index)
         ):
             # After a moved (often wide) landing, a ZMP on the trailing foot leaves the new foot
             # unloaded and lifting; the ZMP could then not be put on it (step_adjustment docs).
-            qx, qy = clamp_load_share_xy_m(
-                px,
-                py,
-                self.plan.footholds[segment.index - 1].position_xy_m,
-                self.plan.footholds[segment.index].position_xy_m,
-                adjuster.params.min_double_support_load,
-            )
+            trailing = self.plan.footholds[segment.index - 1].position_xy_m
+            leading = self.plan.footholds[segment.index].position_xy_m
+            share_min = adjuster.params.min_double_support_load
+            if segment.kind == "final_stand":
+                # CPT rocked from foot to foot there without the bound; it gives way to a CP
+                # beyond the shares, which only a ZMP beyond it takes back.
+                share_min = load_share_bound_for_cp(
+                    (float(est.cp_xy_m[0]), float(est.cp_xy_m[1])), trailing, leading, share_min
+                )
+            if share_min > 0.0:
+                qx, qy = clamp_load_share_xy_m(px, py, trailing, leading, share_min)
         out.load_share_held = qx != px or qy != py
         ax, ay = polygon.project_point(qx, qy)
         out.zmp_desired_xy_m[0], out.zmp_desired_xy_m[1] = px, py

@@ -195,6 +195,22 @@ def clamp_load_share_xy_m(
     return x_m + (clamped - share) * ux, y_m + (clamped - share) * uy
 
 
+def load_share_bound_for_cp(
+    cp_xy_m: tuple[float, float],
+    trailing_xy_m: tuple[float, float],
+    leading_xy_m: tuple[float, float],
+    min_share: float,
+) -> float:
+    """The share bound of :func:`clamp_load_share_xy_m` for a stand whose CP is planned between
+    the feet: ``min_share`` while the measured CP's own share lies in [min_share, 1 − min_share],
+    else 0. A CP beyond those shares is taken back only by a ZMP beyond it, so the bound gives
+    way there (a ZMP held short of the CP lets it run on)."""
+    share = share_along_xy(cp_xy_m[0], cp_xy_m[1], trailing_xy_m, leading_xy_m)
+    if share is None or not min_share <= share <= 1.0 - min_share:
+        return 0.0
+    return min_share
+
+
 def project_onto_polygon(point_xy_m: ArrayLike, vertices_xy_m: ArrayLike) -> FloatArray:
     """Closest point of the convex polygon ``vertices_xy_m`` to ``point_xy_m`` (2,)."""
     return SupportPolygon.from_vertices(vertices_xy_m).project(np.asarray(point_xy_m, dtype=float))

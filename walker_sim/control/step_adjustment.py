@@ -70,7 +70,10 @@ ZMP on the trailing foot's outer edge; the new foot, 0.40 m away on a leg near f
 carried nothing and lifted 1-2 cm; the CP overshot past it while the ZMP could not yet be put
 there, and 6 of 12 lateral 0.35 BW pushes that the ankle alone survives fell. Bounding only the
 landed foot's share lost the traced CPT walk again; bounding both costs some forward thresholds
-(CPS with stepping on rigid ground: 140 to 115 N). docs/step_adjustment.md has the figures.
+(CPS with stepping on rigid ground: 140 to 115 N). So it is in the final stand after a moved last
+landing (``final_stand_load_share``), but only while the measured CP lies between the shares: a
+CP beyond them is taken back only by a ZMP beyond it. Without it CPT rocked from foot to foot for
+the whole stand after a pushed last step. docs/step_adjustment.md has the figures.
 """
 
 from __future__ import annotations

@@ -125,17 +125,23 @@ expect: {{fall: {str(fall).lower()}}}
 
 # A forward push through the last step that the adjusted step does not absorb: the robot tips
 # forward so slowly that it is still on its feet when the 3 s final stand ends (it falls 6 ms
-# after the end when the stand is longer). The run must not call that a walk.
+# after the end when the stand is longer). The run must not call that a walk. That is without
+# the load share in the final stand (stop 20's behaviour, pinned here); with it the torso passes
+# its tilt limit 1 ms before the end.
 _SLOW_FALL = _last_step_push(
     "ecps",
     "{force_n: [50, 0, 0], duration_s: 0.59, start: {step: 6, phase: 0.15}, body: pelvis}",
     fall=True,
+).replace(
+    "step_adjustment: {enabled: true}",
+    "step_adjustment: {enabled: true, final_stand_load_share: false}",
 )
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("check", [True, False])
 def test_a_walk_that_ends_while_falling_is_a_fall(check: bool) -> None:
+    assert "final_stand_load_share: false" in _SLOW_FALL
     text = _SLOW_FALL if check else _SLOW_FALL + "fall: {end_cp_outside_max_m: null}\n"
     scenario = parse_scenario(text, "slow_fall.yaml", "slow_fall")
     outcome, _ = run_scenario(LoadedScenario(scenario, None, text), None)
@@ -144,6 +150,17 @@ def test_a_walk_that_ends_while_falling_is_a_fall(check: bool) -> None:
         assert outcome.fall_reason.startswith("still falling when the run ended: the CP is")
     else:
         assert not outcome.fell  # what the run said before the check: "walked"
+
+
+@pytest.mark.slow
+def test_the_slow_fall_with_the_final_stand_load_share_falls_by_its_tilt() -> None:
+    text = _SLOW_FALL.replace(", final_stand_load_share: false", "")
+    assert text != _SLOW_FALL
+    outcome, _ = run_scenario(
+        LoadedScenario(parse_scenario(text, "slow_fall.yaml", "slow_fall"), None, text), None
+    )
+    assert outcome.fell and outcome.fall_time_s == pytest.approx(11.399, abs=1e-6)
+    assert outcome.fall_reason.startswith("torso tilted")
 
 
 # A seeded random push (158 N, 0.1 s) at mid swing of the last step, CPT, stepping on: the last

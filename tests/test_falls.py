@@ -164,8 +164,9 @@ def test_the_slow_fall_with_the_final_stand_load_share_falls_by_its_tilt() -> No
 
 
 # A seeded random push (158 N, 0.1 s) at mid swing of the last step, CPT, stepping on: the last
-# step lands wide and the robot rocks from foot to foot for the whole final stand, one foot
-# unloaded at a time, its CP between the feet. Rocking is not falling.
+# step lands wide and the robot rocks on its feet through the final stand, its CP between them
+# (from foot to foot until about 10.3 s since the final-stand load share, fore and aft after
+# that; from foot to foot to the end before it). Rocking is not falling.
 _ROCKING = _last_step_push(
     "cpt",
     "{force_n: [158, 0, 0], duration_s: 0.1, start: {step: 6, phase: 0.5}, body: pelvis,\n"

@@ -50,10 +50,12 @@ def _varint(buf: bytes, i: int) -> tuple[int, int]:
 
 def _fields(buf: bytes) -> list[tuple[int, int, Any]]:
     """(field number, wire type, raw value) of every field in `buf`."""
-    out, i = [], 0
+    out: list[tuple[int, int, Any]] = []
+    i = 0
     while i < len(buf):
         key, i = _varint(buf, i)
         number, wire = key >> 3, key & 7
+        value: int | bytes
         if wire == 0:
             value, i = _varint(buf, i)
         elif wire == 1:
@@ -107,6 +109,7 @@ class Protobuf:
         out: dict[str, Any] = {}
         for number, wire, raw in _fields(buf):
             name, kind, type_name, repeated = spec[number]
+            values: list[Any]
             if kind in (11,):
                 values = [self.decode(raw, type_name.lstrip("."))]
             elif kind == 9:

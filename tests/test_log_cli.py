@@ -175,7 +175,7 @@ def test_garbage_gives_one_line_and_exit_2(
 ) -> None:
     path = tmp_path / "garbage.mcap"
     path.write_bytes(content)
-    args = ["log", command[0], path, *command[1:]]
+    args: list[str | Path] = ["log", command[0], path, *command[1:]]
     if command[0] == "recover":
         args[-1] = tmp_path / "x.mcap"
     code, out, err = _cli(*args)

@@ -142,7 +142,7 @@ def test_a_forward_push_steps_no_further_than_the_com_reaches() -> None:
     assert landing.position_xy_m[0] < limited.landing_xy_m[0] < free.landing_xy_m[0]
 
 
-def _retiming_case() -> tuple:
+def _retiming_case() -> tuple[dict[str, Any], SupportPolygon, SwingTrajectory, Foothold, Foothold]:
     from walker_sim.core.footsteps import GaitParams, plan_footsteps
 
     gait = GaitParams(
@@ -170,13 +170,27 @@ def _retiming_case() -> tuple:
     cp_ref = np.array(segment.cp_ref_xy_m(t - segment.start_time_s, OMEGA))
     cp = cp_ref + np.array([0.12, 0.0])  # a hard forward push
     foot = np.array(swing.horizontal(t)[0][0:2])
-    args = (t, plan, 2, cp, cp_ref, p_ref, support, swing, foot, 0.0, 400.0)
-    return args, support, swing, landing, stance
+    kwargs = {
+        "time_s": t,
+        "plan": plan,
+        "step_index": 2,
+        "cp_xy_m": cp,
+        "cp_ref_xy_m": cp_ref,
+        "zmp_ref_xy_m": p_ref,
+        "support": support,
+        "swing": swing,
+        "swing_foot_xy_m": foot,
+        "swing_foot_force_z_n": 0.0,
+        "stance_foot_force_z_n": 400.0,
+    }
+    return kwargs, support, swing, landing, stance
 
 
-def _left_for_next_step(adjustment: Adjustment, args: tuple, support: SupportPolygon) -> float:
+def _left_for_next_step(
+    adjustment: Adjustment, kwargs: dict[str, Any], support: SupportPolygon
+) -> float:
     """|Δ| on the re-planned walk: the CP error the support cannot absorb by its touchdown."""
-    t, cp, p_ref = args[0], args[3], args[5]
+    t, cp, p_ref = kwargs["time_s"], kwargs["cp_xy_m"], kwargs["zmp_ref_xy_m"]
     step = adjustment.plan.step_segment(2)
     left = _offset_xy_m(
         cp,
@@ -193,16 +207,18 @@ def _left_for_next_step(adjustment: Adjustment, args: tuple, support: SupportPol
 def test_a_push_beyond_reach_lands_earlier_and_leaves_less_to_the_next_step(
     speed_m_s: float,
 ) -> None:
-    args, support, swing, landing, stance = _retiming_case()
+    kwargs, support, swing, landing, stance = _retiming_case()
     com = np.array(stance.position_xy_m) + np.array([0.05, 0.0])
-    fixed = StepAdjuster(StepAdjustmentParams(adapt_timing=False), OMEGA).update(*args, com_m=com)
+    fixed = StepAdjuster(StepAdjustmentParams(adapt_timing=False), OMEGA).update(
+        **kwargs, com_m=com
+    )
     params = StepAdjustmentParams(max_swing_speed_m_s=speed_m_s)
-    retimed = StepAdjuster(params, OMEGA).update(*args, com_m=com)
+    retimed = StepAdjuster(params, OMEGA).update(**kwargs, com_m=com)
     assert fixed is not None and retimed is not None
     assert fixed.earlier_s == 0.0 and fixed.plan.step_durations_s == (1.2,) * 4
-    t = args[0]
+    t = kwargs["time_s"]
     # Fixed timing: the reach limits leave part of the CP error for the next step.
-    assert _left_for_next_step(fixed, args, support) > params.retime_residual_m
+    assert _left_for_next_step(fixed, kwargs, support) > params.retime_residual_m
     # Retimed: earlier on the 10 ms grid, within the time and swing-speed limits.
     earlier = retimed.earlier_s
     assert earlier > 0.0 and round(earlier / 0.01) == pytest.approx(earlier / 0.01, abs=1e-9)
@@ -210,7 +226,7 @@ def test_a_push_beyond_reach_lands_earlier_and_leaves_less_to_the_next_step(
     assert time_left >= params.min_retimed_time_left_s - 1e-9
     assert retimed.time_left_s == pytest.approx(time_left)
     target = np.array(retimed.landing_xy_m)
-    assert np.hypot(*(target - args[8])) <= speed_m_s * time_left + 1e-9
+    assert np.hypot(*(target - kwargs["swing_foot_xy_m"])) <= speed_m_s * time_left + 1e-9
     assert np.allclose(clamp_to_reach(target, stance, landing.side, params), target)
     new_step = retimed.plan.step_segment(2)
     assert new_step.end_time_s == pytest.approx(swing.end_time_s - earlier, abs=1e-12)
@@ -218,10 +234,10 @@ def test_a_push_beyond_reach_lands_earlier_and_leaves_less_to_the_next_step(
     assert retimed.swing is not None
     assert retimed.swing.end_time_s == pytest.approx(new_step.end_time_s, abs=1e-12)
     position, _ = retimed.swing.horizontal(t)  # no jump in the foot reference
-    assert np.allclose(position[0:2], args[8], atol=1e-12)
+    assert np.allclose(position[0:2], kwargs["swing_foot_xy_m"], atol=1e-12)
     assert np.allclose(retimed.swing.horizontal(retimed.swing.end_time_s)[0][0:2], target)
-    left = _left_for_next_step(retimed, args, support)
-    assert left < _left_for_next_step(fixed, args, support) - 0.05
+    left = _left_for_next_step(retimed, kwargs, support)
+    assert left < _left_for_next_step(fixed, kwargs, support) - 0.05
     if speed_m_s > 2.0:  # a fast enough foot: the support absorbs all but the tolerance
         assert left <= params.retime_residual_m + 1e-9
     else:  # the swing speed binds before that

@@ -473,11 +473,12 @@ def test_lateral_sides_spec_pushes_each_step_toward_both_feet() -> None:
         (push,) = case.scenario().pushes
         assert push.force_n[0] == pytest.approx(0.0, abs=1e-9)
         assert abs(push.force_n[1]) == pytest.approx(158.0)
-        step = push.start.step
+        step, phase = push.start.step, push.start.phase
+        assert step is not None and phase is not None  # the grid starts its pushes by step
         swing_side = footholds[step - 1].side  # step i swings the foot from footholds[i - 1]
         toward_left = push.force_n[1] > 0.0
         toward = "swing" if toward_left == (swing_side == "left") else "stance"
-        sides.setdefault((case.controller, step, push.start.phase), set()).add(toward)
+        sides.setdefault((case.controller, step, phase), set()).add(toward)
         expected_swing_side = "right" if step % 2 == 0 else "left"
         assert swing_side == expected_swing_side, (step, swing_side)
     assert all(found == {"swing", "stance"} for found in sides.values())

@@ -313,6 +313,8 @@ MetricName = Literal[
     "zmp_saturated_time_s",
     "min_zmp_margin_m",
     "final_com_speed_m_s",
+    "max_touchdown_delay_s",
+    "mean_touchdown_delay_s",
 ]
 METRIC_NAMES: tuple[str, ...] = typing.get_args(MetricName)
 

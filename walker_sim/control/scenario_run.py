@@ -15,6 +15,7 @@ import numpy as np
 from walker_sim.control.estimator import GroundTruth, KinematicEstimator, StateEstimate
 from walker_sim.control.run_log import BatchedLog, take_sample
 from walker_sim.control.step_adjustment import StepAdjuster, StepAdjustmentParams
+from walker_sim.control.touchdown_delay import TouchdownDelays
 from walker_sim.control.walking import WalkingController, WalkingParams, initial_q_pin
 from walker_sim.core.footsteps import Foothold, FootstepPlan, default_footholds, plan_from_footholds
 from walker_sim.core.lipm import lipm_omega_per_s
@@ -239,6 +240,7 @@ class WalkerRun:
         self.monitor_period_s = self.monitor_every * cfg.control_period_s
         self.use_truth = cfg.state_source == "ground_truth"
         self._last_contact = [True, True]
+        self.landings = TouchdownDelays()
         # The single support being watched for a turning stance sole: (segment, swing foot, extra
         # steps added), the stance sole's yaw when it began, and whether it was reported.
         self._stance_key: tuple[int, int, int] = (-1, -1, -1)
@@ -291,6 +293,7 @@ class WalkerRun:
         ik_error: IKError | None = None
         truth = self.truth.estimate
         last_segment = -1
+        last_kind = ""
         t_s = 0.0
         profile = self.profile
         clock = time.perf_counter
@@ -323,7 +326,9 @@ class WalkerRun:
                 break
             sample = controller.sample
             if sample.segment_index != last_segment:
+                self.landings.segment_began(t_s, last_kind == "step")
                 segment = controller.plan.segments[sample.segment_index]
+                last_kind = segment.kind
                 self._event(
                     t_s,
                     "segment",
@@ -332,6 +337,7 @@ class WalkerRun:
                 )
                 last_segment = sample.segment_index
             self._touchdowns(t_s, est)
+            self.landings.tick(t_s, sample.swing_foot, self._last_contact)
             adjuster = controller.step_adjuster
             if (
                 adjuster is not None
@@ -592,6 +598,11 @@ class WalkerRun:
             "zmp_saturated_time_s": mon.saturated_ticks * self.monitor_period_s,
             "min_zmp_margin_m": mon.min_margin if math.isfinite(mon.min_margin) else 0.0,
         }
+        landings = self.landings
+        if landings.delays_s:
+            # Falls too: a late foot is often why.
+            metrics["max_touchdown_delay_s"] = max(landings.delays_s)
+            metrics["mean_touchdown_delay_s"] = sum(landings.delays_s) / len(landings.delays_s)
         end_check = self.scenario.fall.end_cp_outside_max_m
         finished = self.ticks_run >= self.n_ticks
         if fall is None and ik_error is None and end_check is not None and finished:

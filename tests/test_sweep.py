@@ -114,7 +114,7 @@ def test_unknown_grid_key_names_line_column_and_nearest_key(tmp_path: Path) -> N
     assert _error(tmp_path, "base: base.yaml\ngrid:\n  forces_n: [10]\n") == (
         "<tmp>/spec.yaml:2:1: grid.force_n: required key is missing\n"
         "<tmp>/spec.yaml:3:3: grid.forces_n: unknown key 'forces_n'; did you mean 'force_n'? "
-        "(valid keys: controller, direction_deg, duration_s, force_n, ground, phase, step)"
+        "(valid keys: controller, direction_deg, duration_s, force_n, gait, ground, phase, step)"
     )
 
 
@@ -247,6 +247,97 @@ def test_case_ids_and_documents(tmp_path: Path) -> None:
     assert cases[3].impulse_n_s == pytest.approx(40.0)
     assert scenario.controller.lateral.law == "ecpt"
     assert scenario.gait.steps == 2
+
+
+def test_gait_axis_changes_only_the_keys_it_gives(tmp_path: Path) -> None:
+    (tmp_path / "base.yaml").write_text(SHORT_WALK)
+    text = WALKER_SPEC + (
+        "  gait:\n"
+        "    - {name: paper}\n"
+        "    - {name: fast, step_period_s: 0.8, double_support_s: 0.24}\n"
+    )
+    cases = expand_cases(load_sweep_spec(_spec(tmp_path, text)))
+    assert [c.case_id for c in cases] == [
+        "base_fast_rigid_s1_f20_d0_p0.5_t0.1",
+        "base_fast_rigid_s1_f400_d0_p0.5_t0.1",
+        "base_paper_rigid_s1_f20_d0_p0.5_t0.1",
+        "base_paper_rigid_s1_f400_d0_p0.5_t0.1",
+    ]
+    fast, paper = cases[0].scenario().gait, cases[2].scenario().gait
+    assert (fast.step_period_s, fast.double_support_s) == (0.8, 0.24)
+    assert (paper.step_period_s, paper.double_support_s) == (1.2, 0.36)
+    # Every other key is the base's.
+    assert fast.model_dump(exclude={"step_period_s", "double_support_s"}) == paper.model_dump(
+        exclude={"step_period_s", "double_support_s"}
+    )
+    assert [c.gait for c in cases] == ["fast", "fast", "paper", "paper"]
+    assert "gait fast" in cases[0].document["description"]
+
+
+def test_gait_choice_that_does_not_validate_points_at_it(tmp_path: Path) -> None:
+    text = (
+        "base: base.yaml\ngrid:\n  force_n: [10]\n  gait:\n"
+        "    - {name: ok}\n"
+        "    - {name: bad, double_support_s: 2.0}\n"
+        "    - {name: far, step_length_m: 0.9}\n"
+    )
+    assert _error(tmp_path, text) == (
+        "<tmp>/spec.yaml:6:19: grid.gait[1].double_support_s: the gait with this change: "
+        "double_support_s (2.0) must be shorter than step_period_s (1.2)\n"
+        "<tmp>/spec.yaml:7:19: grid.gait[2].step_length_m: the gait with this change: Input "
+        "should be less than or equal to 0.6 (got 0.9)"
+    )
+
+
+def test_gait_axis_keys_are_checked(tmp_path: Path) -> None:
+    text = "base: base.yaml\ngrid:\n  force_n: [10]\n  gait:\n    - {name: x, period_s: 1.0}\n"
+    message = _error(tmp_path, text)
+    assert message.startswith("<tmp>/spec.yaml:5:17: grid.gait[0].period_s: unknown key 'period_s'")
+    text = "base: base.yaml\ngrid:\n  force_n: [10]\n  gait: [{name: a}, {name: a}]\n"
+    assert _error(tmp_path, text) == (
+        "<tmp>/spec.yaml:4:3: grid.gait: names must be unique, repeated: ['a']"
+    )
+
+
+def test_push_step_beyond_a_gait_of_the_axis(tmp_path: Path) -> None:
+    text = (
+        "base: base.yaml\ngrid:\n  force_n: [10]\n  step: [2]\n"
+        "  gait: [{name: long}, {name: short, steps: 1}]\n"
+    )
+    assert _error(tmp_path, text) == (
+        "<tmp>/spec.yaml:4:10: grid.step[0]: step 2 does not exist; gait 'short' has 1 steps"
+    )
+
+
+def test_lipm_gait_axis_batches_each_gait_and_matches_single_runs(tmp_path: Path) -> None:
+    """Each gait's cases are batched with their own plan: every row is its case file's run."""
+    text = (
+        f"base: {LIPM_BASE}\ngrid:\n  force_n: [0, 40, 80, 120]\n  direction_deg: [0, 90]\n"
+        "  step: [3]\n  duration_s: [0.2]\n"
+        "  gait:\n    - {name: paper}\n    - {name: slow, step_period_s: 1.2}\n"
+    )
+    sweep = load_sweep_spec(_spec(tmp_path, text))
+    summary = run_sweep(sweep, tmp_path / "out", heatmaps=True)
+    assert summary.total == summary.ran == 16
+    rows = read_rows(tmp_path / "out" / RESULTS_FILE)
+    by_gait = {g: [r for r in rows if r["gait"] == g] for g in ("paper", "slow")}
+    assert [len(v) for v in by_gait.values()] == [8, 8]
+    for row in rows:
+        loaded = load_scenario(tmp_path / "out" / "cases" / f"{row['case_id']}.yaml")
+        outcome, _ = run_scenario(loaded, None)
+        assert row["fell"] == str(outcome.fell).lower(), row["case_id"]
+        if outcome.fell:
+            assert float(row["fall_time_s"]) == pytest.approx(outcome.fall_time_s, abs=1e-12)
+    # The gait changes the walk: the same pushes give other CP errors under the two gaits.
+    errors = {
+        g: [r["max_cp_error_m"] for r in v if r["force_n"] != "0.0"] for g, v in by_gait.items()
+    }
+    assert all(a != b for a, b in zip(errors["paper"], errors["slow"], strict=True))
+    # One heat-map panel per gait.
+    from walker_sim.sweep.heatmap import survived_impulse_map
+
+    panels = survived_impulse_map(rows)["base"]
+    assert sorted(k[0] for k in panels) == ["paper", "slow"]
 
 
 def test_bad_push_body_stops_the_sweep_naming_the_case(tmp_path: Path) -> None:

@@ -32,6 +32,8 @@ class SweepCase:
 
     case_id: str
     controller: str
+    gait: str
+    """The gait choice's name ('base' without a gait axis)."""
     ground: str
     """'' for LIPM bases (no ground)."""
     step: int
@@ -81,8 +83,10 @@ def expand_cases(sweep: LoadedSweep) -> list[SweepCase]:
         walker["mjcf"] = str(mjcf.resolve())
     base_doc.pop("pushes", None)
     cases: list[SweepCase] = []
+    with_gait_axis = bool(grid.gait)
     axes = itertools.product(
         sweep.controllers,
+        sweep.gaits,
         sweep.grounds,
         sweep.steps,
         grid.force_n,
@@ -90,19 +94,23 @@ def expand_cases(sweep: LoadedSweep) -> list[SweepCase]:
         grid.phase,
         grid.duration_s,
     )
-    for controller, ground, step, force, direction, phase, duration in axes:
-        parts = [controller.name] + ([ground] if ground else [])
+    for controller, gait, ground, step, force, direction, phase, duration in axes:
+        parts = [controller.name] + ([gait.name] if with_gait_axis else [])
+        parts += [ground] if ground else []
         parts += [f"s{step}", f"f{_num(force)}", f"d{_num(direction)}"]
         parts += [f"p{_num(phase)}", f"t{_num(duration)}"]
         case_id = "_".join(parts)
         doc: dict[str, Any] = {"name": case_id, "description": ""}
         doc.update(copy.deepcopy(base_doc))
         doc["name"] = case_id
+        gait_text = f", gait {gait.name}" if with_gait_axis else ""
         doc["description"] = (
             f"Sweep case {case_id} of {sweep.path.name}: {_num(force)} N at {_num(direction)} deg "
-            f"for {_num(duration)} s from phase {_num(phase)} of step {step}. "
+            f"for {_num(duration)} s from phase {_num(phase)} of step {step}{gait_text}. "
             f"Base: {base.scenario.name}."
         )
+        if gait.changes():
+            doc["gait"] = {**doc.get("gait", {}), **gait.changes()}
         doc.setdefault("controller", {})
         doc["controller"]["sagittal"] = controller.sagittal.model_dump(exclude_defaults=True)
         doc["controller"]["lateral"] = controller.lateral.model_dump(exclude_defaults=True)
@@ -125,6 +133,7 @@ def expand_cases(sweep: LoadedSweep) -> list[SweepCase]:
             SweepCase(
                 case_id=case_id,
                 controller=controller.name,
+                gait=gait.name,
                 ground=ground,
                 step=step,
                 force_n=force,

@@ -256,7 +256,11 @@ def run_sweep(
             from walker_sim.sweep.lipm_batch import run_lipm_batches
 
             todo_ids = {c.case_id for c in todo}
-            for rows in run_lipm_batches(sweep.base.scenario, sweep.controllers, cases, todo_ids):
+            gaits = {g.name: sweep.gait_of(g) for g in sweep.gaits}
+            batches = run_lipm_batches(
+                sweep.base.scenario, sweep.controllers, cases, todo_ids, gaits=gaits
+            )
+            for rows in batches:
                 for row in rows:
                     record(row)
         else:

@@ -1,8 +1,9 @@
 """Push-recovery maps: per controller, the largest survived impulse per direction × onset phase.
 
-One PNG per controller; one panel per (ground, push step, push duration) of the grid. A cell holds
-the largest |F| T [N s] among its cases that did not fall (over the force axis), 0 if none
-survived. Drawn with matplotlib's object API on an Agg canvas: no pyplot state, no backend change.
+One PNG per controller; one panel per (gait, ground, push step, push duration) of the grid. A
+cell holds the largest |F| T [N s] among its cases that did not fall (over the force axis), 0 if
+none survived. Drawn with matplotlib's object API on an Agg canvas: no pyplot state, no backend
+change.
 """
 
 from __future__ import annotations
@@ -15,17 +16,20 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
-PanelKey = tuple[str, int, float]
+from walker_sim.sweep.spec import BASE_GAIT
+
+PanelKey = tuple[str, str, int, float]
 
 
 def survived_impulse_map(
     rows: Sequence[Mapping[str, str]],
 ) -> dict[str, dict[PanelKey, tuple[list[float], list[float], np.ndarray]]]:
-    """controller → (ground, step, duration) → (directions, phases, impulse [N s] (phase, dir))."""
+    """controller → (gait, ground, step, duration) → (directions, phases, impulse [N s] (phase,
+    dir))."""
     out: dict[str, dict[PanelKey, tuple[list[float], list[float], np.ndarray]]] = {}
     by_panel: dict[tuple[str, PanelKey], list[Mapping[str, str]]] = {}
     for row in rows:
-        key = (row["ground"], int(row["step"]), float(row["duration_s"]))
+        key = (row["gait"], row["ground"], int(row["step"]), float(row["duration_s"]))
         by_panel.setdefault((row["controller"], key), []).append(row)
     for (controller, key), panel_rows in sorted(by_panel.items()):
         directions = sorted({float(r["direction_deg"]) for r in panel_rows})
@@ -59,7 +63,7 @@ def write_heatmaps(rows: Sequence[Mapping[str, str]], out_dir: Path) -> list[Pat
         FigureCanvasAgg(fig)
         axes = fig.subplots(rows_n, cols, squeeze=False)
         image = None
-        for ax, ((ground, step, duration), (dirs, phases, grid)) in zip(
+        for ax, ((gait, ground, step, duration), (dirs, phases, grid)) in zip(
             axes.flat, sorted(panels.items()), strict=False
         ):
             image = ax.imshow(
@@ -69,7 +73,8 @@ def write_heatmaps(rows: Sequence[Mapping[str, str]], out_dir: Path) -> list[Pat
             ax.set_yticks(range(len(phases)), [f"{p:g}" for p in phases])
             ax.set_xlabel("push direction [deg] (0 = forward, 90 = left)")
             ax.set_ylabel("onset phase of single support")
-            where = f"{ground}, " if ground else ""
+            where = f"gait {gait}, " if gait != BASE_GAIT else ""
+            where += f"{ground}, " if ground else ""
             ax.set_title(f"{where}step {step}, {duration:g} s push", fontsize=10)
             for i in range(grid.shape[0]):
                 for j in range(grid.shape[1]):

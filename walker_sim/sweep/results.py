@@ -22,6 +22,7 @@ from walker_sim.sweep.cases import SweepCase
 
 GRID_COLUMNS = (
     "controller",
+    "gait",
     "ground",
     "step",
     "force_n",
@@ -61,6 +62,7 @@ def case_row(case: SweepCase, outcome: RunOutcome) -> Row:
     row: Row = {
         "case_id": case.case_id,
         "controller": case.controller,
+        "gait": case.gait,
         "ground": case.ground,
         "step": str(case.step),
         "force_n": _text(float(case.force_n)),

@@ -14,10 +14,15 @@ combination of the axes is one case, the base scenario with one push (its own pu
       controller:                      # (sagittal, lateral) law pairs; default: the base's
         - {name: ecps-ecpt, sagittal: {law: ecps}, lateral: {law: ecpt}}
         - {name: cps, sagittal: {law: cps}, lateral: {law: cps}}
+      gait:                            # named changes to the base's gait; default: the base's
+        - {name: paper}
+        - {name: fast, step_period_s: 0.8, double_support_s: 0.24}
     push: {body: pelvis, point_in_body_m: [0, 0, 0]}
 
 Only ``force_n`` is required; a missing or empty axis takes its default (shown above). Controller
-names are letters, digits and '-' ('_' separates the parts of case ids). Unknown keys are errors;
+and gait names are letters, digits and '-' ('_' separates the parts of case ids); a gait choice
+changes only the gait keys it gives, and the changed gait must validate as a scenario's would.
+A force of 0 is a walk without a push (an unpushed gait envelope). Unknown keys are errors;
 every error names ``file:line:column`` and the key path, as scenario errors do (the YAML machinery
 of :mod:`walker_sim.scenario` is reused).
 """
@@ -37,6 +42,7 @@ from ruamel.yaml.error import MarkedYAMLError, YAMLError
 from walker_sim.errors import InputError, ScenarioError
 from walker_sim.scenario import (
     FiniteFloat,
+    GaitConfig,
     LawConfig,
     LoadedScenario,
     NonNegativeFloat,
@@ -66,6 +72,8 @@ GroundKind = Literal["rigid", "lawn"]
 
 #: Name of the controller axis value when the spec keeps the base scenario's laws.
 BASE_CONTROLLER = "base"
+#: Name of the gait axis value when the spec keeps the base scenario's gait.
+BASE_GAIT = "base"
 
 
 NonEmpty = Field(min_length=1)
@@ -80,6 +88,26 @@ class ControllerChoice(StrictModel):
     lateral: LawConfig
     step_adjustment: StepAdjustmentConfig | None = None
     """Online step adjustment for this choice (model: walker); none: the base scenario's."""
+
+
+class GaitChoice(StrictModel):
+    """One value of the gait axis: a named change to the base scenario's gait (the keys of
+    ``gait`` in a scenario; the ones not given keep the base's values)."""
+
+    name: CaseName
+    """Used in case ids: letters, digits and '-'."""
+    steps: int | None = None
+    step_length_m: FiniteFloat | None = None
+    step_width_m: FiniteFloat | None = None
+    step_period_s: FiniteFloat | None = None
+    double_support_s: FiniteFloat | None = None
+    initial_double_support_s: FiniteFloat | None = None
+    final_stand_s: FiniteFloat | None = None
+    swing_height_m: FiniteFloat | None = None
+
+    def changes(self) -> dict[str, Any]:
+        """The gait keys this choice sets."""
+        return self.model_dump(exclude={"name"}, exclude_none=True)
 
 
 class SweepGrid(StrictModel):
@@ -98,6 +126,8 @@ class SweepGrid(StrictModel):
     """Grounds (model: walker only); empty: the base scenario's."""
     controller: tuple[ControllerChoice, ...] = ()
     """Law pairs; empty: the base scenario's, named 'base'."""
+    gait: tuple[GaitChoice, ...] = ()
+    """Gaits; empty: the base scenario's, named 'base' (and left out of case ids)."""
 
     @field_validator("force_n", "direction_deg", "phase", "duration_s", "step", "ground")
     @classmethod
@@ -107,13 +137,15 @@ class SweepGrid(StrictModel):
             raise ValueError(f"lists a value more than once: {dupes}")
         return values
 
-    @field_validator("controller")
+    @field_validator("controller", "gait")
     @classmethod
-    def _distinct_names(cls, values: tuple[ControllerChoice, ...]) -> tuple[ControllerChoice, ...]:
+    def _distinct_names(
+        cls, values: tuple[ControllerChoice | GaitChoice, ...]
+    ) -> tuple[ControllerChoice | GaitChoice, ...]:
         names = [c.name for c in values]
         if len(set(names)) != len(names):
             dupes = sorted({n for n in names if names.count(n) > 1})
-            raise ValueError(f"controller names must be unique, repeated: {dupes}")
+            raise ValueError(f"names must be unique, repeated: {dupes}")
         return values
 
 
@@ -157,6 +189,15 @@ class LoadedSweep:
         if self.spec.grid.ground:
             return self.spec.grid.ground
         return (self.base.scenario.walker.ground.kind,)
+
+    @property
+    def gaits(self) -> tuple[GaitChoice, ...]:
+        return self.spec.grid.gait or (GaitChoice(name=BASE_GAIT),)
+
+    def gait_of(self, choice: GaitChoice) -> GaitConfig:
+        """The base scenario's gait with `choice`'s changes (validated at load)."""
+        merged = self.base.scenario.gait.model_dump() | choice.changes()
+        return GaitConfig.model_validate(merged)
 
     @property
     def controllers(self) -> tuple[ControllerChoice, ...]:
@@ -270,14 +311,35 @@ def load_sweep_spec(path: Path) -> LoadedSweep:
         raise SweepSpecError(f"{where}: base: the base scenario does not validate:\n{exc}") from exc
     problems: list[tuple[tuple[str | int, ...], str]] = []
     scenario = base.scenario
+    gaits: list[tuple[str, int]] = [("the base gait", scenario.gait.steps)]
+    if spec.grid.gait:
+        gaits = []
+        for i, gait_choice in enumerate(spec.grid.gait):
+            merged = scenario.gait.model_dump() | gait_choice.changes()
+            try:
+                gait = GaitConfig.model_validate(merged)
+            except ValidationError as exc:
+                for error in exc.errors():
+                    key = next((p for p in error["loc"] if isinstance(p, str)), "")
+                    changed = list(gait_choice.changes())
+                    # A rule over several keys (double support within the period) has no key of
+                    # its own: point at the first key the choice changes.
+                    field = key if key in changed else (changed[0] if changed else "name")
+                    _, message = _describe(error)
+                    problems.append(
+                        (("grid", "gait", i, field), f"the gait with this change: {message}")
+                    )
+                continue
+            gaits.append((f"gait {gait_choice.name!r}", gait.steps))
     for i, step in enumerate(spec.grid.step):
-        if step > scenario.gait.steps:
-            problems.append(
-                (
-                    ("grid", "step", i),
-                    f"step {step} does not exist; the base gait has {scenario.gait.steps} steps",
+        for what, steps in gaits:
+            if step > steps:
+                problems.append(
+                    (
+                        ("grid", "step", i),
+                        f"step {step} does not exist; {what} has {steps} steps",
+                    )
                 )
-            )
     if scenario.model != "walker" and spec.grid.ground:
         problems.append(
             (

@@ -2,10 +2,10 @@
 
 Every case of a LIPM sweep shares the base scenario's model parameters and fall criterion, and a
 batch shares one gait; the law pair and the push differ, and the batched simulator takes both
-per run. A row agrees
-with ``walker-sim run cases/<id>.yaml`` on fell, fall time and captured; of the metrics, the batch
-gives those the simulator reduces over the runs (``BATCH_METRICS``). The others need the recorded
-series, which a batch does not keep (memory would grow with cases × ticks); they stay empty.
+per run. A row agrees with ``walker-sim run cases/<id>.yaml`` on fell, fall time and captured; of
+the metrics, the batch gives those the simulator reduces over the runs (``BATCH_METRICS``). The
+others need the recorded series, which a batch does not keep (memory would grow with cases ×
+ticks); they stay empty.
 """
 
 from __future__ import annotations

@@ -109,6 +109,10 @@ class GaitChoice(StrictModel):
         """The gait keys this choice sets."""
         return self.model_dump(exclude={"name"}, exclude_none=True)
 
+    def applied_to(self, gait: GaitConfig) -> GaitConfig:
+        """`gait` with this choice's changes (raises pydantic's ValidationError if invalid)."""
+        return GaitConfig.model_validate(gait.model_dump() | self.changes())
+
 
 class SweepGrid(StrictModel):
     """The axes; a case is one value of each. An empty axis takes the base scenario's value."""
@@ -196,8 +200,7 @@ class LoadedSweep:
 
     def gait_of(self, choice: GaitChoice) -> GaitConfig:
         """The base scenario's gait with `choice`'s changes (validated at load)."""
-        merged = self.base.scenario.gait.model_dump() | choice.changes()
-        return GaitConfig.model_validate(merged)
+        return choice.applied_to(self.base.scenario.gait)
 
     @property
     def controllers(self) -> tuple[ControllerChoice, ...]:
@@ -315,9 +318,8 @@ def load_sweep_spec(path: Path) -> LoadedSweep:
     if spec.grid.gait:
         gaits = []
         for i, gait_choice in enumerate(spec.grid.gait):
-            merged = scenario.gait.model_dump() | gait_choice.changes()
             try:
-                gait = GaitConfig.model_validate(merged)
+                gait = gait_choice.applied_to(scenario.gait)
             except ValidationError as exc:
                 for error in exc.errors():
                     key = next((p for p in error["loc"] if isinstance(p, str)), "")

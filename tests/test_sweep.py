@@ -14,7 +14,7 @@ from typer.testing import CliRunner
 from walker_sim.cli.app import app
 from walker_sim.errors import InputError
 from walker_sim.runner import run_scenario
-from walker_sim.scenario import load_scenario
+from walker_sim.scenario import GaitConfig, load_scenario
 from walker_sim.sweep.cases import expand_cases
 from walker_sim.sweep.execute import (
     DaskExecutor,
@@ -25,7 +25,7 @@ from walker_sim.sweep.execute import (
 )
 from walker_sim.sweep.lipm_batch import BATCH_METRICS
 from walker_sim.sweep.results import RESULTS_FILE, case_row, read_rows
-from walker_sim.sweep.spec import SweepSpecError, load_sweep_spec
+from walker_sim.sweep.spec import GaitChoice, SweepSpecError, load_sweep_spec
 
 ROOT = Path(__file__).resolve().parents[1]
 LIPM_BASE = ROOT / "scenarios" / "lipm" / "nominal_ecps.yaml"
@@ -272,6 +272,17 @@ def test_gait_axis_changes_only_the_keys_it_gives(tmp_path: Path) -> None:
     )
     assert [c.gait for c in cases] == ["fast", "fast", "paper", "paper"]
     assert "gait fast" in cases[0].document["description"]
+
+
+def test_gait_choice_offers_every_key_of_a_scenario_gait(tmp_path: Path) -> None:
+    assert set(GaitChoice.model_fields) - {"name"} == set(GaitConfig.model_fields)
+    (tmp_path / "base.yaml").write_text(SHORT_WALK)
+    text = WALKER_SPEC + "  gait:\n    - {name: left, first_support: left, origin_xy_m: [1, 2]}\n"
+    (case,) = [
+        c for c in expand_cases(load_sweep_spec(_spec(tmp_path, text))) if "f20" in c.case_id
+    ]
+    gait = case.scenario().gait
+    assert (gait.first_support, gait.origin_xy_m) == ("left", (1.0, 2.0))
 
 
 def test_gait_choice_that_does_not_validate_points_at_it(tmp_path: Path) -> None:

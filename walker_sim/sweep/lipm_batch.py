@@ -52,7 +52,6 @@ def run_lipm_batches(
     laws: dict[str, tuple[LawSpec, LawSpec]] = {
         c.name: (law_spec(c.sagittal), law_spec(c.lateral)) for c in controllers
     }
-    reason = f"|xi - xi_ref| exceeded {params.fall_cp_error_m} m"
     groups: dict[str, list[SweepCase]] = {}
     for case in cases:
         groups.setdefault(case.gait, []).append(case)
@@ -60,13 +59,12 @@ def run_lipm_batches(
         config = base.gait if gaits is None else gaits[gait_name]
         gait = gait_params(config, base.lipm.foot_length_m, base.lipm.foot_width_m)
         plan = plan_footsteps(gait, params.omega_per_s)
-        rest_x, rest_y = plan.final_rest_xy_m
         starts: dict[tuple[int, float], float] = {}
         for lo in range(0, len(group), batch_size):
             batch = group[lo : lo + batch_size]
             if not any(c.case_id in todo for c in batch):
                 continue
-            yield _run_batch(batch, todo, gait, plan, params, laws, starts, reason, rest_x, rest_y)
+            yield _run_batch(batch, todo, gait, plan, params, laws, starts)
 
 
 def _run_batch(
@@ -77,10 +75,9 @@ def _run_batch(
     params: LipmParams,
     laws: Mapping[str, tuple[LawSpec, LawSpec]],
     starts: dict[tuple[int, float], float],
-    reason: str,
-    rest_x: float,
-    rest_y: float,
 ) -> list[Row]:
+    """One simulator run of `batch` (all on `plan`); the rows of its cases in `todo`. `starts`
+    caches push start times by (step, phase) across the batches of one plan."""
     n = len(batch)
     force = np.empty((n, 2))
     duration = np.empty(n)
@@ -100,6 +97,8 @@ def _run_batch(
         [LipmPush(force_xy_n=force, duration_s=duration, start_time_s=start)],
         n_runs=n,
     )
+    reason = f"|xi - xi_ref| exceeded {params.fall_cp_error_m} m"
+    rest_x, rest_y = plan.final_rest_xy_m
     rows = []
     for i, case in enumerate(batch):
         if case.case_id not in todo:

@@ -48,6 +48,7 @@ from walker_sim.scenario import (
     NonNegativeFloat,
     StepAdjustmentConfig,
     StrictModel,
+    Vector2,
     Vector3,
     _as_model,
     _element_type,
@@ -92,7 +93,8 @@ class ControllerChoice(StrictModel):
 
 class GaitChoice(StrictModel):
     """One value of the gait axis: a named change to the base scenario's gait (the keys of
-    ``gait`` in a scenario; the ones not given keep the base's values)."""
+    ``gait`` in a scenario, every one of them; the ones not given keep the base's values).
+    Ranges are checked on the changed gait (:meth:`applied_to`), as GaitConfig states them."""
 
     name: CaseName
     """Used in case ids: letters, digits and '-'."""
@@ -103,6 +105,8 @@ class GaitChoice(StrictModel):
     double_support_s: FiniteFloat | None = None
     initial_double_support_s: FiniteFloat | None = None
     final_stand_s: FiniteFloat | None = None
+    first_support: Literal["right", "left"] | None = None
+    origin_xy_m: Vector2 | None = None
     swing_height_m: FiniteFloat | None = None
 
     def changes(self) -> dict[str, Any]:

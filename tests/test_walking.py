@@ -101,6 +101,61 @@ def test_eq9_moves_the_com_shift_towards_the_measured_zmp() -> None:
     assert abs(control.shift_vel_xy_m_s[0] - expected_acc * 0.05) < 0.1 * expected_acc * 0.05
 
 
+def test_eq9_shift_stiffness_holds_a_steady_error_at_k_e_over_k() -> None:
+    # ẍ_d = k (p − p_d) − D ẋ_d − K x_d: a constant ZMP error e holds the shift at k e / K
+    # instead of integrating it without end (K = 0).
+    weight_n, stiffness = 46.0 * 9.81, 8.0
+    control = ZmpController(
+        gain=1.0,
+        mass_kg=46.0,
+        com_height_m=0.668,
+        period_s=1e-3,
+        damping_per_s=8.0,
+        stiffness_per_s2=stiffness,
+    )
+    error_xy_m = np.array([0.02, -0.01])
+    for _ in range(30_000):
+        control.update(error_xy_m, np.zeros(2), weight_n)
+    k = 1.0 * weight_n / (46.0 * 0.668)
+    np.testing.assert_allclose(control.shift_xy_m, k * error_xy_m / stiffness, rtol=1e-6)
+
+
+def test_eq9_shift_stiffness_lets_a_held_shift_decay_as_the_closed_form() -> None:
+    # No ZMP error, shift x0 at rest: x(t) = x0 (r2 e^{r1 t} − r1 e^{r2 t}) / (r2 − r1), with
+    # r1,2 the roots of r² + D r + K = 0 (overdamped for D = 8 /s, K = 8 /s²).
+    damping, stiffness, dt = 8.0, 8.0, 1e-3
+    control = ZmpController(
+        gain=1.0,
+        mass_kg=46.0,
+        com_height_m=0.668,
+        period_s=dt,
+        damping_per_s=damping,
+        stiffness_per_s2=stiffness,
+    )
+    control.shift_xy_m[:] = [0.08, -0.05]
+    root = math.sqrt(damping**2 / 4.0 - stiffness)
+    r1, r2 = -damping / 2.0 + root, -damping / 2.0 - root
+    for tick in range(1, 3001):
+        control.update(np.zeros(2), np.zeros(2), 46.0 * 9.81)
+        if tick % 500 == 0:
+            t = tick * dt
+            ratio = (r2 * math.exp(r1 * t) - r1 * math.exp(r2 * t)) / (r2 - r1)
+            np.testing.assert_allclose(
+                control.shift_xy_m, ratio * np.array([0.08, -0.05]), atol=1e-3 * 0.08
+            )
+    assert abs(control.shift_xy_m[0]) < 0.04 * 0.08  # forgotten within 3 s (slow pole 1.17 /s)
+
+
+def test_eq9_without_stiffness_keeps_a_shift_where_the_error_left_it() -> None:
+    control = ZmpController(
+        gain=1.0, mass_kg=46.0, com_height_m=0.668, period_s=1e-3, damping_per_s=8.0
+    )
+    control.shift_xy_m[:] = [0.08, -0.05]
+    for _ in range(3000):
+        control.update(np.zeros(2), np.zeros(2), 46.0 * 9.81)
+    np.testing.assert_array_equal(control.shift_xy_m, [0.08, -0.05])
+
+
 SHORT_WALK = """\
 model: walker
 gait: {steps: 2, step_length_m: 0.2, step_width_m: 0.205, step_period_s: 1.2,

@@ -198,6 +198,7 @@ class WalkerRun:
             double_support_zmp=cfg.double_support_zmp,
             zmp_margin_m=scenario.controller.zmp_margin_m,
             zmp_damping_per_s=scenario.controller.zmp_damping_per_s,
+            zmp_stiffness_per_s2=scenario.controller.zmp_stiffness_per_s2,
             step_adjustment=step_adjustment_params(
                 scenario.controller.step_adjustment, scenario.controller.touchdown_replan_m
             ),

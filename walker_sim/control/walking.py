@@ -60,6 +60,7 @@ class WalkingParams:
     double_support_zmp: str = "linear"  # "linear" (continuous DS) or "step" (the paper's jump)
     zmp_margin_m: float = 0.0  # the desired ZMP is projected this far inside each sole's edges
     zmp_damping_per_s: float = 8.0
+    zmp_stiffness_per_s2: float = 0.0  # K of eq. (9)'s shift (0: a pure integral, the default)
     com_cost: float = 100.0
     foot_cost: float = 1000.0
     pelvis_cost: float = 10.0
@@ -118,6 +119,7 @@ class WalkingController:
             params.com_height_m,
             params.control_period_s,
             damping_per_s=params.zmp_damping_per_s,
+            stiffness_per_s2=params.zmp_stiffness_per_s2,
             # An open-loop axis is pure playback of the plan: no CP law and no eq. (9) either.
             active_axes=(params.law_x.kind != "open_loop", params.law_y.kind != "open_loop"),
         )

@@ -14,6 +14,17 @@ Not in the paper: a damping term, ẍ_d = … − D ẋ_d. Without it the double
 support exchange (the reference ZMP jumps to the new foot, the measured one follows 50-100 ms
 later) and the Walker fell in step 3 or 4 under every law; with D = 8 /s eCPS and eCPT walk.
 An axis whose law is open loop has no ZMP control either (pure playback of the plan).
+
+Also not in the paper, and off by default: a stiffness on the shift, ẍ_d = … − K x_d
+(``stiffness_per_s2``). Without it the shift is a pure integral of the ZMP error and keeps
+whatever a push wound into it: while a foot rolls on a sole edge, or a landed foot carries
+nothing, the measured ZMP cannot follow the desired one, the shift runs to its clamp, and it is
+still there after the foot is flat again, holding the CoM reference centimetres to one side
+(traced on a held-out eCPT walk: −7 to −10 cm laterally through the last two steps, then the
+fall). With K the shift forgets at about K/D per second and a steady ZMP error e holds it at
+k e / K. The same remedy as the leaky integrator of the CoM offset in mc_rtc's ZMP compensation
+control (mc_tasks lipm_stabilizer ZMPCC, after Nagasaka 1999), there with a 0.1 /s leak and a
+5 cm clamp.
 """
 
 from __future__ import annotations
@@ -33,6 +44,7 @@ class ZmpController:
         period_s: float,
         max_shift_m: float = 0.1,
         damping_per_s: float = 0.0,
+        stiffness_per_s2: float = 0.0,
         active_axes: tuple[bool, bool] = (True, True),
     ) -> None:
         self.gain = gain
@@ -43,6 +55,7 @@ class ZmpController:
         self.shift_vel_xy_m_s = np.zeros(2)
         self.shift_acc_xy_m_s2 = np.zeros(2)
         self._damping = damping_per_s
+        self._stiffness = stiffness_per_s2
         self._axis_mask = np.array(active_axes, dtype=float)
 
     def reset(self) -> None:
@@ -62,6 +75,8 @@ class ZmpController:
         np.subtract(zmp_measured_xy_m, zmp_desired_xy_m, out=acc)
         acc *= k
         acc -= self._damping * self.shift_vel_xy_m_s
+        if self._stiffness:
+            acc -= self._stiffness * self.shift_xy_m
         acc *= self._axis_mask
         # Semi-implicit Euler: velocity first, then position with the new velocity.
         self.shift_vel_xy_m_s += acc * self._dt

@@ -172,8 +172,8 @@ class ControllerConfig(StrictModel):
     """Damping D of the eq. (9) CoM shift, ẍ_d gets −D ẋ_d (our addition; see zmp_control)."""
     zmp_stiffness_per_s2: Annotated[float, Field(ge=0.0, le=1000.0, allow_inf_nan=False)] = 0.0
     """Stiffness K of the eq. (9) CoM shift, ẍ_d gets −K x_d: the shift forgets at about K/D
-    per second what a push wound into it (our addition, off by default; see zmp_control and
-    README "eq. (9) with damping")."""
+    per second what a push wound into it (full-body model only; our addition, off by default;
+    see zmp_control and README "eq. (9) with damping")."""
     zmp_margin_m: Annotated[float, Field(ge=0.0, le=0.05, allow_inf_nan=False)] = 0.03
     """Project the desired ZMP this far inside each sole's edges (full-body model; 0: the edge)."""
     step_adjustment: StepAdjustmentConfig = StepAdjustmentConfig()

@@ -3,9 +3,9 @@ description: >-
   swing of step 3, rigid ground, eCPT on both axes: case h36 of the held-out set drawn with seed
   2034 (docs/step_adjustment.md, "A stiffness on the eq. (9) shift"). With online step adjustment.
   Measured here: it falls in the last step (7.68 s), which fixed footholds survive: steps 3-5 are
-  pulled back, step 4 goes out to the width limit, and the eq. (9) CoM shift, wound to -7 to -10
-  cm while the landed foot carried nothing, holds the CoM outward over the right sole until the CP
-  leaves it.
+  pulled back, step 4 goes out to the width limit, and the eq. (9) CoM shift, wound to -7 cm while
+  the landed foot of step 3 carried nothing and to -10 cm in step 5, holds the CoM outward over
+  the right sole until the CP leaves it.
 model: walker
 seed: 7
 gait:

@@ -20,11 +20,11 @@ Also not in the paper, and off by default: a stiffness on the shift, ẍ_d = …
 whatever a push wound into it: while a foot rolls on a sole edge, or a landed foot carries
 nothing, the measured ZMP cannot follow the desired one, the shift runs to its clamp, and it is
 still there after the foot is flat again, holding the CoM reference centimetres to one side
-(traced on a held-out eCPT walk: −7 to −10 cm laterally through the last two steps, then the
-fall). With K the shift forgets at about K/D per second and a steady ZMP error e holds it at
-k e / K. The same remedy as the leaky integrator of the CoM offset in mc_rtc's ZMP compensation
-control (mc_tasks lipm_stabilizer ZMPCC, after Nagasaka 1999), there with a 0.1 /s leak and a
-5 cm clamp.
+(traced on a held-out eCPT walk: −7 cm laterally from a double support with the landed foot
+unloaded, −10 cm in the step after the next, then the fall). With K the shift forgets at about K/D
+per second and a steady ZMP error e holds it at k e / K. The same remedy as the leaky integrator
+of the CoM offset in mc_rtc's ZMP compensation control (mc_tasks lipm_stabilizer ZMPCC, after
+Nagasaka 1999), there with a 0.1 /s leak and a 5 cm clamp.
 """
 
 from __future__ import annotations

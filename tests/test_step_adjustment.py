@@ -259,6 +259,25 @@ def test_reach_clamp_never_crosses_the_legs_and_limits_the_step() -> None:
     assert point == pytest.approx([params.min_step_width_m, 0.0])
 
 
+def test_backward_reach_has_its_own_limit() -> None:
+    stance = Foothold("right", (0.5, -0.1), 0.0)
+    both_ways = StepAdjustmentParams(max_step_backward_m=None)
+    behind = clamp_to_reach(np.array([-0.5, 0.1]), stance, "left", both_ways)
+    assert behind[0] == pytest.approx(0.5 - both_ways.max_step_length_m)
+    short_back = StepAdjustmentParams()
+    assert short_back.max_step_backward_m == pytest.approx(0.15)
+    behind = clamp_to_reach(np.array([-0.5, 0.1]), stance, "left", short_back)
+    assert behind[0] == pytest.approx(0.5 - 0.15)
+    ahead = clamp_to_reach(np.array([1.5, 0.1]), stance, "left", short_back)
+    assert ahead[0] == pytest.approx(0.5 + short_back.max_step_length_m)
+    # In the stance foot's frame: a foot facing +y steps back toward -y.
+    turned = Foothold("left", (0.0, 0.0), math.pi / 2)
+    point = clamp_to_reach(np.array([0.2, -0.6]), turned, "right", short_back)
+    assert point == pytest.approx([0.2, -0.15])
+    with pytest.raises(InputError, match="max_step_backward_m"):
+        StepAdjustmentParams(max_step_backward_m=-0.1)
+
+
 def test_reach_limits_are_checked() -> None:
     with pytest.raises(InputError, match="min_step_width_m"):
         StepAdjustmentParams(min_step_width_m=0.5, max_step_width_m=0.4)

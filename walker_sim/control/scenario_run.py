@@ -125,6 +125,7 @@ def step_adjustment_params(
         return None
     return StepAdjustmentParams(
         max_step_length_m=config.max_step_length_m,
+        max_step_backward_m=config.max_step_backward_m,
         max_reach_from_com_m=config.max_reach_from_com_m,
         max_step_width_m=config.max_step_width_m,
         min_step_width_m=config.min_step_width_m,

@@ -26,10 +26,11 @@ a 0.84 s swing; it cannot be told apart from a push by a dead band.)
 amount, so the walk still ends at rest (beside the last foot, now moved). Translating the plan moves
 the planned CP of the current step by Δ / E: the re-planned reference passes through the CP that the
 support can reach, and the CP law keeps working on it. The landing point is clamped to the reach of
-the stance leg (``max_step_length_m`` along the stance foot, between ``min_step_width_m`` and
-``max_step_width_m`` to the swing foot's own side: the legs never cross) and to the reach of the
-swing leg: at most ``max_reach_from_com_m`` ahead of or behind the CoM that the LIPM predicts at
-touchdown with the ZMP held at p_s, c(T) = p_s + (c − p_s) cosh ωT + (ξ − c) sinh ωT. (Nominal
+the stance leg (``max_step_length_m`` ahead of the stance foot and ``max_step_backward_m`` behind
+it, between ``min_step_width_m`` and ``max_step_width_m`` to the swing foot's own side: the legs
+never cross) and to the reach of the swing leg: at most ``max_reach_from_com_m`` ahead of or
+behind the CoM that the LIPM predicts at touchdown with the ZMP held at p_s,
+c(T) = p_s + (c − p_s) cosh ωT + (ξ − c) sinh ωT. (Nominal
 steps touch down 0.125 m ahead of the CoM with the knee near straight, the hip being 0.67 m above
 the ankle on 0.70 m of leg; without this limit a foot sent 0.24 m ahead of a CoM that a push had
 not yet carried forward hung 1-2 cm above the ground and landed 0.26 s late, and CPT's forward
@@ -100,11 +101,12 @@ class StepAdjustmentParams:
     """Limits of the step adjustment (lengths in metres, times in seconds).
 
     Reach is measured from the planned stance foothold in its own frame (x along the foot):
-    |x| <= ``max_step_length_m``; the lateral distance to the swing foot's side lies in
-    [``min_step_width_m``, ``max_step_width_m``].
+    −``max_step_backward_m`` <= x <= ``max_step_length_m``; the lateral distance to the swing
+    foot's side lies in [``min_step_width_m``, ``max_step_width_m``].
     """
 
     max_step_length_m: float = 0.35
+    max_step_backward_m: float | None = 0.15  # None: max_step_length_m, both ways
     max_reach_from_com_m: float | None = 0.15  # None: no limit relative to the CoM
     max_step_width_m: float = 0.40  # the trailing leg's reach in the next double support
     min_step_width_m: float = 0.18
@@ -139,6 +141,13 @@ class StepAdjustmentParams:
     final_stand_load_share: bool = True
 
     def __post_init__(self) -> None:
+        if self.max_step_backward_m is not None and not (
+            math.isfinite(self.max_step_backward_m) and self.max_step_backward_m >= 0.0
+        ):
+            raise InputError(
+                f"StepAdjustmentParams.max_step_backward_m = {self.max_step_backward_m!r} is "
+                "invalid: expected a finite number >= 0 or None"
+            )
         if self.max_reach_from_com_m is not None and not (
             math.isfinite(self.max_reach_from_com_m) and self.max_reach_from_com_m > 0.0
         ):
@@ -289,7 +298,12 @@ def clamp_to_reach(
     dx = float(target_xy_m[0]) - stance.position_xy_m[0]
     dy = float(target_xy_m[1]) - stance.position_xy_m[1]
     local_x, local_y = c * dx + s * dy, -s * dx + c * dy
-    local_x = min(max(local_x, -params.max_step_length_m), params.max_step_length_m)
+    backward_m = (
+        params.max_step_length_m
+        if params.max_step_backward_m is None
+        else params.max_step_backward_m
+    )
+    local_x = min(max(local_x, -backward_m), params.max_step_length_m)
     sign = 1.0 if swing_side == "left" else -1.0
     width = min(max(sign * local_y, params.min_step_width_m), params.max_step_width_m)
     local_y = sign * width

@@ -102,10 +102,10 @@ class StepAdjustmentConfig(StrictModel):
 
     enabled: bool = False
     max_step_length_m: Annotated[float, Field(gt=0.0, le=1.0, allow_inf_nan=False)] = 0.35
-    """Largest distance of the landing foot ahead of the stance foot (its frame; behind it, with
-    max_step_backward_m null). With the
-    hip 0.77 m high on 0.70 m legs a foot reaches about 0.2 m from under its hip: 0.45 m steps
-    landed up to 0.3 s late; 0.35 m lost none of the push_recovery walks that 0.45 m kept."""
+    """Largest distance of the landing foot ahead of the stance foot (its frame; behind it too
+    when max_step_backward_m is null). With the hip 0.77 m high on 0.70 m legs a foot reaches
+    about 0.2 m from under its hip: 0.45 m steps landed up to 0.3 s late; 0.35 m lost none of the
+    push_recovery walks that 0.45 m kept."""
     max_step_backward_m: Annotated[float, Field(gt=0.0, le=1.0, allow_inf_nan=False)] | None = 0.15
     """Largest distance of the landing foot behind the stance foot (null: max_step_length_m, as
     before stop 25). In two traced held-out walks, a foot sent 0.22 m back struck the ground

@@ -1,0 +1,31 @@
+description: >-
+  Push of 74.6 N backward and toward the stance foot (-51.9, 53.6 N) for 0.197 s from 54 % of the
+  swing of step 2, lawn, eCPS on both axes: case h34 of the held-out set drawn with seed 2032
+  (docs/step_adjustment.md, "A lateral over-step under the eCP laws"). With online step adjustment and a stiffness of 8 /s^2 on the eq. (9) CoM shift
+  (zmp_stiffness_per_s2, off by default). Measured here: the overshoot is smaller, step 3 is not
+  moved, and the walk arrives (3.7 cm).
+model: walker
+seed: 7
+gait:
+  steps: 6
+  step_length_m: 0.25
+  step_width_m: 0.205
+  step_period_s: 1.2
+  double_support_s: 0.36
+  initial_double_support_s: 1.2
+  final_stand_s: 3.0
+controller:
+  sagittal: {law: ecps}
+  lateral: {law: ecps}
+  zmp_stiffness_per_s2: 8
+  step_adjustment: {enabled: true}
+walker:
+  ground: {kind: lawn}
+pushes:
+  - force_n: [-51.9, 53.6, 0]
+    duration_s: 0.197
+    start: {step: 2, phase: 0.537}
+    body: pelvis
+expect:
+  fall: false
+  arrived: true

@@ -190,6 +190,30 @@ def test_controller_choices_switch_stepping_on(tmp_path: Path) -> None:
     assert by_name["stepping"].max_step_width_m == 0.4
 
 
+def test_controller_choices_set_the_shift_stiffness(tmp_path: Path) -> None:
+    (tmp_path / "base.yaml").write_text(SHORT_WALK)
+    text = WALKER_SPEC + (
+        "  controller:\n"
+        "    - {name: k0, sagittal: {law: ecpt}, lateral: {law: ecpt}}\n"
+        "    - {name: k8, sagittal: {law: ecpt}, lateral: {law: ecpt}, "
+        "zmp_stiffness_per_s2: 8}\n"
+    )
+    cases = expand_cases(load_sweep_spec(_spec(tmp_path, text)))
+    by_name = {c.controller: c.scenario().controller.zmp_stiffness_per_s2 for c in cases}
+    assert by_name == {"k0": 0.0, "k8": 8.0}
+
+
+def test_shift_stiffness_choice_needs_a_walker_base(tmp_path: Path) -> None:
+    text = (
+        f"base: {LIPM_BASE}\ngrid:\n  force_n: [10]\n  controller:\n"
+        "    - {name: a, sagittal: {law: ecps}, lateral: {law: ecpt}, zmp_stiffness_per_s2: 8}\n"
+    )
+    assert _error(tmp_path, text) == (
+        "<tmp>/spec.yaml:5:62: grid.controller[0].zmp_stiffness_per_s2: the eq. (9) shift "
+        "stiffness applies to model: walker only, the base is model: lipm"
+    )
+
+
 def test_invalid_base_scenario_chains_its_own_errors(tmp_path: Path) -> None:
     (tmp_path / "bad.yaml").write_text("model: walker\nexpect: {fall: false}\ngait: {stepz: 3}\n")
     message = _error(tmp_path, "base: bad.yaml\ngrid:\n  force_n: [10]\n")

@@ -116,6 +116,8 @@ def expand_cases(sweep: LoadedSweep) -> list[SweepCase]:
         doc["controller"]["lateral"] = controller.lateral.model_dump(exclude_defaults=True)
         if controller.step_adjustment is not None:
             doc["controller"]["step_adjustment"] = controller.step_adjustment.model_dump()
+        if controller.zmp_stiffness_per_s2 is not None:
+            doc["controller"]["zmp_stiffness_per_s2"] = controller.zmp_stiffness_per_s2
         if model == "walker":
             doc.setdefault("walker", {}).setdefault("ground", {})["kind"] = ground
         doc["pushes"] = [

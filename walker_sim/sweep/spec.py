@@ -14,6 +14,8 @@ combination of the axes is one case, the base scenario with one push (its own pu
       controller:                      # (sagittal, lateral) law pairs; default: the base's
         - {name: ecps-ecpt, sagittal: {law: ecps}, lateral: {law: ecpt}}
         - {name: cps, sagittal: {law: cps}, lateral: {law: cps}}
+        - {name: stepping-k8, sagittal: {law: ecpt}, lateral: {law: ecpt},
+           step_adjustment: {enabled: true}, zmp_stiffness_per_s2: 8}  # walker only
       gait:                            # named changes to the base's gait; default: the base's
         - {name: paper}
         - {name: fast, step_period_s: 0.8, double_support_s: 0.24}
@@ -70,6 +72,8 @@ Phase = Annotated[float, Field(ge=0.0, lt=1.0, allow_inf_nan=False)]
 Duration = Annotated[float, Field(gt=0.0, le=60.0, allow_inf_nan=False)]
 StepIndex = Annotated[int, Field(ge=1, le=200)]
 GroundKind = Literal["rigid", "lawn"]
+#: The range of a scenario's ``controller.zmp_stiffness_per_s2`` [1/s^2].
+ShiftStiffness = Annotated[float, Field(ge=0.0, le=1000.0, allow_inf_nan=False)]
 
 #: Name of the controller axis value when the spec keeps the base scenario's laws.
 BASE_CONTROLLER = "base"
@@ -89,6 +93,9 @@ class ControllerChoice(StrictModel):
     lateral: LawConfig
     step_adjustment: StepAdjustmentConfig | None = None
     """Online step adjustment for this choice (model: walker); none: the base scenario's."""
+    zmp_stiffness_per_s2: ShiftStiffness | None = None
+    """Stiffness K of the eq. (9) CoM shift for this choice (``controller.zmp_stiffness_per_s2``
+    of a scenario; model: walker); none: the base scenario's."""
 
 
 class GaitChoice(StrictModel):
@@ -361,6 +368,14 @@ def load_sweep_spec(path: Path) -> LoadedSweep:
                         ("grid", "controller", i, "step_adjustment", "enabled"),
                         f"step adjustment applies to model: walker only, the base is model: "
                         f"{scenario.model}",
+                    )
+                )
+            if choice.zmp_stiffness_per_s2 is not None:
+                problems.append(
+                    (
+                        ("grid", "controller", i, "zmp_stiffness_per_s2"),
+                        f"the eq. (9) shift stiffness applies to model: walker only, the base is "
+                        f"model: {scenario.model}",
                     )
                 )
     if problems:

@@ -175,32 +175,23 @@ def test_stepping_controller_needs_a_walker_base(tmp_path: Path) -> None:
     )
 
 
-def test_controller_choices_switch_stepping_on(tmp_path: Path) -> None:
+def test_controller_choices_set_stepping_and_the_shift_stiffness(tmp_path: Path) -> None:
     (tmp_path / "base.yaml").write_text(SHORT_WALK)
     text = WALKER_SPEC + (
         "  controller:\n"
         "    - {name: ankle, sagittal: {law: ecpt}, lateral: {law: ecpt}}\n"
         "    - {name: stepping, sagittal: {law: ecpt}, lateral: {law: ecpt}, "
         "step_adjustment: {enabled: true, max_step_width_m: 0.4}}\n"
-    )
-    cases = expand_cases(load_sweep_spec(_spec(tmp_path, text)))
-    by_name = {c.controller: c.scenario().controller.step_adjustment for c in cases}
-    assert by_name["ankle"].enabled is False
-    assert by_name["stepping"].enabled is True
-    assert by_name["stepping"].max_step_width_m == 0.4
-
-
-def test_controller_choices_set_the_shift_stiffness(tmp_path: Path) -> None:
-    (tmp_path / "base.yaml").write_text(SHORT_WALK)
-    text = WALKER_SPEC + (
-        "  controller:\n"
-        "    - {name: k0, sagittal: {law: ecpt}, lateral: {law: ecpt}}\n"
         "    - {name: k8, sagittal: {law: ecpt}, lateral: {law: ecpt}, "
         "zmp_stiffness_per_s2: 8}\n"
     )
     cases = expand_cases(load_sweep_spec(_spec(tmp_path, text)))
-    by_name = {c.controller: c.scenario().controller.zmp_stiffness_per_s2 for c in cases}
-    assert by_name == {"k0": 0.0, "k8": 8.0}
+    by_name = {c.controller: c.scenario().controller for c in cases}
+    assert by_name["ankle"].step_adjustment.enabled is False
+    assert by_name["stepping"].step_adjustment.enabled is True
+    assert by_name["stepping"].step_adjustment.max_step_width_m == 0.4
+    stiffness = {name: controller.zmp_stiffness_per_s2 for name, controller in by_name.items()}
+    assert stiffness == {"ankle": 0.0, "stepping": 0.0, "k8": 8.0}
 
 
 def test_shift_stiffness_choice_needs_a_walker_base(tmp_path: Path) -> None:

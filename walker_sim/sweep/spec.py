@@ -85,7 +85,8 @@ NonEmpty = Field(min_length=1)
 
 
 class ControllerChoice(StrictModel):
-    """One value of the controller axis: a named (sagittal, lateral) law pair."""
+    """One value of the controller axis: a named (sagittal, lateral) law pair, with the base
+    scenario's step adjustment and eq. (9) shift stiffness unless it sets its own."""
 
     name: CaseName
     """Used in case ids and file names: letters, digits and '-'."""

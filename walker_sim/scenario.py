@@ -35,6 +35,8 @@ from walker_sim.errors import ScenarioError
 PositiveFloat = Annotated[float, Field(gt=0.0, allow_inf_nan=False)]
 NonNegativeFloat = Annotated[float, Field(ge=0.0, allow_inf_nan=False)]
 FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
+#: ``controller.zmp_stiffness_per_s2`` [1/s^2] (a sweep's controller choice takes the same).
+ShiftStiffness = Annotated[float, Field(ge=0.0, le=1000.0, allow_inf_nan=False)]
 Vector3 = tuple[FiniteFloat, FiniteFloat, FiniteFloat]
 Vector2 = tuple[FiniteFloat, FiniteFloat]
 
@@ -177,7 +179,7 @@ class ControllerConfig(StrictModel):
     """k_f m of the position-based ZMP control, eq. (9) (full-body model only)."""
     zmp_damping_per_s: Annotated[float, Field(ge=0.0, le=1000.0, allow_inf_nan=False)] = 8.0
     """Damping D of the eq. (9) CoM shift, ẍ_d gets −D ẋ_d (our addition; see zmp_control)."""
-    zmp_stiffness_per_s2: Annotated[float, Field(ge=0.0, le=1000.0, allow_inf_nan=False)] = 0.0
+    zmp_stiffness_per_s2: ShiftStiffness = 0.0
     """Stiffness K of the eq. (9) CoM shift, ẍ_d gets −K x_d: the shift forgets at about K/D
     per second what a push wound into it (full-body model only; our addition, off by default;
     see zmp_control and README "eq. (9) with damping")."""

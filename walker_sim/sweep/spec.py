@@ -48,6 +48,7 @@ from walker_sim.scenario import (
     LawConfig,
     LoadedScenario,
     NonNegativeFloat,
+    ShiftStiffness,
     StepAdjustmentConfig,
     StrictModel,
     Vector2,
@@ -72,8 +73,6 @@ Phase = Annotated[float, Field(ge=0.0, lt=1.0, allow_inf_nan=False)]
 Duration = Annotated[float, Field(gt=0.0, le=60.0, allow_inf_nan=False)]
 StepIndex = Annotated[int, Field(ge=1, le=200)]
 GroundKind = Literal["rigid", "lawn"]
-#: The range of a scenario's ``controller.zmp_stiffness_per_s2`` [1/s^2].
-ShiftStiffness = Annotated[float, Field(ge=0.0, le=1000.0, allow_inf_nan=False)]
 
 #: Name of the controller axis value when the spec keeps the base scenario's laws.
 BASE_CONTROLLER = "base"

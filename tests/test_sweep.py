@@ -403,6 +403,8 @@ def test_full_body_sweep_table(walker_sweep: tuple[Path, SweepSummary, str]) -> 
     # 2 N s is a nudge for a 46 kg robot; 40 N s (0.87 m/s of CoM velocity) knocks it over.
     assert gentle["fell"] == "false" and gentle["fall_reason"] == ""
     assert hard["fell"] == "true" and float(hard["fall_time_s"]) > 1.2 + 0.36
+    # A walk that stays up says whether it ended at its planned stop; a fall leaves it open.
+    assert (gentle["arrived"], hard["arrived"]) == ("true", "")
     assert (gentle["impulse_n_s"], hard["impulse_n_s"]) == ("2.0", "40.0")
     assert summary.heatmaps == [folder / "serial" / "heatmap_base.png"]
     assert summary.heatmaps[0].stat().st_size > 0

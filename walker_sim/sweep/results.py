@@ -38,6 +38,7 @@ COLUMNS: tuple[str, ...] = (
     "fall_time_s",
     "fall_reason",
     "captured",
+    "arrived",
     "diverged",
     *METRIC_NAMES,
     "scenario_sha256",
@@ -74,6 +75,7 @@ def case_row(case: SweepCase, outcome: RunOutcome) -> Row:
         "fall_time_s": _text(None if outcome.fall_time_s is None else float(outcome.fall_time_s)),
         "fall_reason": outcome.fall_reason,
         "captured": _text(outcome.captured),
+        "arrived": _text(outcome.arrived),
         "diverged": _text(outcome.diverged),
         "scenario_sha256": case.text_sha256,
     }

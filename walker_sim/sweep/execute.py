@@ -208,6 +208,10 @@ def _write_cases(cases: Iterable[SweepCase], folder: Path) -> None:
             path.write_text(case.text, encoding="utf-8")
 
 
+LipmBatches = Callable[[set[str]], Iterable[list[Row]]]
+"""Given the ids of the cases to run, the rows of every case, one list per simulator batch."""
+
+
 def run_sweep(
     sweep: LoadedSweep,
     out_dir: Path,
@@ -222,8 +226,48 @@ def run_sweep(
     `executor` defaults to this process. Cases that raise an internal error get no row (a rerun
     retries them) and are listed in the summary; a case whose input is bad stops the sweep.
     """
-    executor = executor if executor is not None else SerialExecutor()
     cases = expand_cases(sweep)
+    batches: LipmBatches | None = None
+    if sweep.base.scenario.model == "lipm" and not logs:
+        from walker_sim.sweep.lipm_batch import run_lipm_batches
+
+        gaits = {g.name: sweep.gait_of(g) for g in sweep.gaits}
+
+        def lipm(todo_ids: set[str]) -> Iterable[list[Row]]:
+            return run_lipm_batches(
+                sweep.base.scenario, sweep.controllers, cases, todo_ids, gaits=gaits
+            )
+
+        batches = lipm
+
+    return run_cases(
+        cases,
+        out_dir,
+        executor,
+        logs=logs,
+        progress=progress,
+        heatmaps=heatmaps,
+        lipm_batches=batches,
+    )
+
+
+def run_cases(
+    cases: Sequence[SweepCase],
+    out_dir: Path,
+    executor: Executor | None = None,
+    *,
+    logs: bool = False,
+    progress: ProgressCallback | None = None,
+    heatmaps: bool = True,
+    lipm_batches: LipmBatches | None = None,
+) -> SweepSummary:
+    """Run the `cases` (sorted by id) that `out_dir` lacks, then write the table and heat maps.
+
+    What :func:`run_sweep` does for a grid, for any set of cases (a sweep's, or the seeded
+    held-out sets of :mod:`walker_sim.analysis.held_out`). With `lipm_batches` the cases run in
+    this process through it, not through the executor.
+    """
+    executor = executor if executor is not None else SerialExecutor()
     out_dir.mkdir(parents=True, exist_ok=True)
     case_dir = out_dir / "cases"
     _write_cases(cases, case_dir)
@@ -252,15 +296,8 @@ def run_sweep(
             if progress is not None:
                 progress(row, count, len(cases))
 
-        if sweep.base.scenario.model == "lipm" and not logs:
-            from walker_sim.sweep.lipm_batch import run_lipm_batches
-
-            todo_ids = {c.case_id for c in todo}
-            gaits = {g.name: sweep.gait_of(g) for g in sweep.gaits}
-            batches = run_lipm_batches(
-                sweep.base.scenario, sweep.controllers, cases, todo_ids, gaits=gaits
-            )
-            for rows in batches:
+        if lipm_batches is not None:
+            for rows in lipm_batches({c.case_id for c in todo}):
                 for row in rows:
                     record(row)
         else:

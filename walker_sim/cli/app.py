@@ -30,6 +30,7 @@ _COMMAND_MODULES = (
     "walker_sim.cli.sweep_cmd",
     "walker_sim.cli.robot_cmd",
     "walker_sim.cli.push_table_cmd",
+    "walker_sim.cli.held_out_cmd",
 )
 
 

@@ -1,0 +1,146 @@
+"""Held-out push sets: the documented draws, their scenarios, the tally, and a documented loss."""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from walker_sim.analysis.held_out import (
+    GAIT,
+    HeldOutPush,
+    draw_pushes,
+    held_out_cases,
+    summary_markdown,
+    tally,
+)
+from walker_sim.cli.app import app
+from walker_sim.errors import InputError
+from walker_sim.scenario import parse_scenario
+from walker_sim.sweep.execute import SerialExecutor, run_cases
+from walker_sim.sweep.results import RESULTS_FILE, read_rows
+
+
+def test_seed_2037_push_21_is_the_documented_one() -> None:
+    # docs/step_adjustment.md: "2037 h21 (CPS, lawn, -131.4/89.9 N for 0.143 s from 41 % of
+    # step 3)", the loss of seeds 2037-2038.
+    push = draw_pushes(2037)[21]
+    assert (push.law, push.ground, push.force_xy_n) == ("cps", "lawn", (-131.4, 89.9))
+    assert (push.duration_s, push.step, push.phase) == (0.143, 3, 0.413)
+    assert push.name == "2037_h21_cps_lawn"
+
+
+def test_a_shorter_set_starts_the_longer_one() -> None:
+    assert draw_pushes(2031, 5) == draw_pushes(2031)[:5]
+    assert draw_pushes(2031, 5) != draw_pushes(2032, 5)
+
+
+def test_draws_stay_in_their_ranges() -> None:
+    pushes = draw_pushes(2026)
+    assert len(pushes) == 40
+    for p in pushes:
+        assert 30.0 - 0.1 <= p.force_n <= 160.0 + 0.1
+        assert 0.1 <= p.duration_s <= 0.5 and 2 <= p.step <= 5 and 0.05 <= p.phase <= 0.95
+    assert {p.law for p in pushes} == {"cps", "cpt", "ecps", "ecpt"}
+    assert {p.ground for p in pushes} == {"rigid", "lawn"}
+
+
+def test_an_empty_set_is_refused() -> None:
+    with pytest.raises(InputError, match="at least 1 push"):
+        draw_pushes(2026, 0)
+
+
+def test_each_push_gives_an_ankle_and_a_stepping_walk() -> None:
+    push = draw_pushes(2037)[21]
+    ankle, stepping = held_out_cases([push])
+    assert (ankle.case_id, stepping.case_id) == (
+        "2037_h21_cps_lawn_ankle",
+        "2037_h21_cps_lawn_stepping",
+    )
+    for case, enabled in ((ankle, False), (stepping, True)):
+        scenario = parse_scenario(case.text, f"{case.case_id}.yaml")
+        assert scenario.name == case.case_id and scenario.model == "walker"
+        assert scenario.controller.step_adjustment.enabled is enabled
+        assert scenario.controller.sagittal.law == scenario.controller.lateral.law == "cps"
+        assert scenario.walker.ground.kind == "lawn"
+        assert scenario.gait.model_dump(include=set(GAIT)) == dict(GAIT)
+        (p,) = scenario.pushes
+        assert p.force_n == (-131.4, 89.9, 0.0) and p.duration_s == 0.143
+        assert (p.start.step, p.start.phase, p.body) == (3, 0.413, "pelvis")
+        assert scenario.expect.fall is False
+
+
+def _row(case_id: str, fell: bool, arrived: bool = False) -> dict[str, str]:
+    return {
+        "case_id": case_id,
+        "fell": "true" if fell else "false",
+        "arrived": "" if fell else ("true" if arrived else "false"),
+    }
+
+
+def test_tally_counts_saves_losses_and_missing_rows() -> None:
+    pushes = [HeldOutPush(1, i, "cps", "rigid", (50.0, 0.0), 0.2, 3, 0.5) for i in range(4)] + [
+        HeldOutPush(2, 0, "ecpt", "lawn", (0.0, 60.0), 0.2, 3, 0.5)
+    ]
+    rows = [
+        _row("1_h00_cps_rigid_ankle", fell=True),
+        _row("1_h00_cps_rigid_stepping", fell=False, arrived=True),  # saved
+        _row("1_h01_cps_rigid_ankle", fell=False, arrived=True),
+        _row("1_h01_cps_rigid_stepping", fell=True),  # lost
+        _row("1_h02_cps_rigid_ankle", fell=False),
+        _row("1_h02_cps_rigid_stepping", fell=False),  # up both, neither arrives
+        _row("1_h03_cps_rigid_ankle", fell=False),  # its stepping row is missing
+        _row("2_h00_ecpt_lawn_ankle", fell=True),
+        _row("2_h00_ecpt_lawn_stepping", fell=True),
+    ]
+    one = tally(pushes, rows, seed=1)
+    assert (one.pushes, one.ankle_up, one.ankle_arrived) == (4, 2, 1)
+    assert (one.stepping_up, one.stepping_arrived) == (2, 1)
+    assert (one.saved, one.lost, one.incomplete) == (
+        ("1_h00_cps_rigid",),
+        ("1_h01_cps_rigid",),
+        ("1_h03_cps_rigid",),
+    )
+    both = tally(pushes, rows)
+    assert (both.pushes, both.ankle_up, both.stepping_up) == (5, 2, 2)
+    text = summary_markdown(pushes, rows)
+    assert "| 1 | 3 | 2 (1) | 2 (1) | 1 | 1 |" in text
+    assert "| 2 | 1 | 0 (0) | 0 (0) | 0 | 0 |" in text
+    assert "| all | 4 | 2 (1) | 2 (1) | 1 | 1 |" in text
+    assert "- 1_h01_cps_rigid: CPS, rigid, (50, 0) N for 0.2 s from phase 0.5 of step 3" in text
+    assert "- 1_h03_cps_rigid" in text
+
+
+@pytest.mark.slow
+def test_the_documented_loss_of_seed_2037(tmp_path: Path) -> None:
+    # The one walk of seeds 2037-2038 that fixed footholds keep and stepping loses (a late
+    # move of step 3 lands short; docs/step_adjustment.md). Fixing it changes this test.
+    push = draw_pushes(2037)[21]
+    summary = run_cases(held_out_cases([push]), tmp_path, SerialExecutor(), heatmaps=False)
+    assert (summary.ran, summary.failures) == (2, [])
+    result = tally([push], read_rows(summary.results_path))
+    assert (result.ankle_up, result.stepping_up, result.lost) == (1, 0, (push.name,))
+
+
+@pytest.mark.slow
+def test_cli_runs_a_set_and_resumes(tmp_path: Path) -> None:
+    out = tmp_path / "held_out"
+    args = ["held-out", "--seed", "2037", "--count", "1", "--workers", "1", "--out", str(out)]
+    first = CliRunner().invoke(app, args)
+    assert first.exit_code == 0, first.output
+    assert "| 2037 | 1 | 1 (1) | 1 (1) | 0 | 0 |" in first.output
+    assert (out / "summary.md").read_text() in first.output
+    with (out / RESULTS_FILE).open() as f:
+        ids = [row["case_id"] for row in csv.DictReader(f)]
+    assert ids == ["2037_h00_ecpt_lawn_ankle", "2037_h00_ecpt_lawn_stepping"]
+    assert sorted(p.name for p in (out / "cases").iterdir()) == [f"{i}.yaml" for i in ids]
+    again = CliRunner().invoke(app, args)
+    assert again.exit_code == 0 and "2 cases: 0 run, 2 reused" in again.output
+
+
+def test_cli_refuses_a_repeated_seed(tmp_path: Path) -> None:
+    args = ["held-out", "--seed", "5", "--seed", "5", "--out", str(tmp_path)]
+    result = CliRunner().invoke(app, args)
+    assert result.exit_code == 2 and "repeats" in result.output

@@ -1,0 +1,238 @@
+"""Held-out push sets: seeded random pushes through a walk, fixed footholds against stepping.
+
+The sets of ``docs/step_adjustment.md`` ("Held-out pushes"), which no setting was chosen on: per
+seed, `count` pushes (40 in the docs), each run twice, with step adjustment off (``ankle``) and on
+(``stepping``). A push draws, in this order from ``numpy.random.default_rng(seed)``: the law
+(CPS / CPT / eCPS / eCPT, on both axes), the ground (rigid / lawn), a force of 30-160 N in a
+horizontal direction of −180° to 180° (its x and y rounded to 0.1 N), a duration of 0.1-0.5 s
+(rounded to the ms), a step (2-5) and a phase of its swing (0.05-0.95, rounded to 0.001), on the
+pelvis, in a 6-step walk of 0.25 m steps. These are the draws of the script behind the documented
+sets of seeds 2026-2027 and 2031-2038: the same seed gives the same pushes
+(``tests/test_held_out.py`` pins one of them).
+
+A walk that fixed footholds keep and stepping loses is the set's figure of merit: "the walks that
+stepping should save must not fall" (issue 8). The cases run through the sweep engine
+(:func:`walker_sim.sweep.execute.run_cases`), so a set is resumable, runs on local processes or
+Dask, and writes ``results.csv`` and ``cases/<id>.yaml`` as a sweep does.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from walker_sim.errors import InputError
+from walker_sim.sweep.cases import SweepCase, dump_yaml
+
+LAWS = ("cps", "cpt", "ecps", "ecpt")
+GROUNDS = ("rigid", "lawn")
+LAW_NAMES = {"cps": "CPS", "cpt": "CPT", "ecps": "eCPS", "ecpt": "eCPT"}
+MODES = ("ankle", "stepping")
+FORCE_RANGE_N = (30.0, 160.0)
+DURATION_RANGE_S = (0.1, 0.5)
+STEP_RANGE = (2, 5)
+PHASE_RANGE = (0.05, 0.95)
+#: The walk every push interrupts (6 steps of 0.25 m, then a 3 s stand).
+GAIT: Mapping[str, float | int] = {
+    "steps": 6,
+    "step_length_m": 0.25,
+    "step_width_m": 0.205,
+    "step_period_s": 1.2,
+    "double_support_s": 0.36,
+    "initial_double_support_s": 1.2,
+    "final_stand_s": 3.0,
+}
+
+
+@dataclass(frozen=True)
+class HeldOutPush:
+    """One drawn push: `index` within its seed's set."""
+
+    seed: int
+    index: int
+    law: str
+    ground: str
+    force_xy_n: tuple[float, float]
+    duration_s: float
+    step: int
+    phase: float
+
+    @property
+    def force_n(self) -> float:
+        return math.hypot(*self.force_xy_n)
+
+    @property
+    def direction_deg(self) -> float:
+        return math.degrees(math.atan2(self.force_xy_n[1], self.force_xy_n[0]))
+
+    @property
+    def name(self) -> str:
+        return f"{self.seed}_h{self.index:02d}_{self.law}_{self.ground}"
+
+    def describe(self) -> str:
+        fx, fy = self.force_xy_n
+        return (
+            f"{LAW_NAMES[self.law]}, "
+            f"{self.ground}, ({fx:g}, {fy:g}) N for {self.duration_s:g} s from "
+            f"phase {self.phase:g} of step {self.step}"
+        )
+
+
+def draw_pushes(seed: int, count: int = 40) -> list[HeldOutPush]:
+    """The first `count` pushes of the set of `seed` (a longer set starts with a shorter one)."""
+    if count < 1:
+        raise InputError(f"a held-out set needs at least 1 push, got count = {count}")
+    rng = np.random.default_rng(seed)
+    pushes = []
+    for index in range(count):
+        law = LAWS[int(rng.integers(len(LAWS)))]
+        ground = GROUNDS[int(rng.integers(len(GROUNDS)))]
+        force_n = float(rng.uniform(*FORCE_RANGE_N))
+        angle_rad = float(rng.uniform(-math.pi, math.pi))
+        duration_s = float(f"{rng.uniform(*DURATION_RANGE_S):.3f}")
+        step = int(rng.integers(STEP_RANGE[0], STEP_RANGE[1] + 1))
+        phase = float(f"{rng.uniform(*PHASE_RANGE):.3f}")
+        force_xy_n = (
+            round(force_n * math.cos(angle_rad), 1) + 0.0,
+            round(force_n * math.sin(angle_rad), 1) + 0.0,
+        )
+        pushes.append(HeldOutPush(seed, index, law, ground, force_xy_n, duration_s, step, phase))
+    return pushes
+
+
+def _document(push: HeldOutPush, mode: str, case_id: str) -> dict[str, Any]:
+    return {
+        "name": case_id,
+        "description": (
+            f"Held-out push {push.index} of seed {push.seed}: {push.describe()}; "
+            + ("fixed footholds." if mode == "ankle" else "with online step adjustment.")
+        ),
+        "model": "walker",
+        "seed": 7,
+        "gait": dict(GAIT),
+        "controller": {
+            "sagittal": {"law": push.law},
+            "lateral": {"law": push.law},
+            "step_adjustment": {"enabled": mode == "stepping"},
+        },
+        "walker": {"ground": {"kind": push.ground}},
+        "pushes": [
+            {
+                "force_n": [push.force_xy_n[0], push.force_xy_n[1], 0.0],
+                "duration_s": push.duration_s,
+                "start": {"step": push.step, "phase": push.phase},
+                "body": "pelvis",
+            }
+        ],
+        "expect": {"fall": False},
+    }
+
+
+def held_out_cases(pushes: Sequence[HeldOutPush]) -> list[SweepCase]:
+    """Two cases per push (``ankle``, ``stepping``), sorted by case id."""
+    cases = []
+    for push in pushes:
+        for mode in MODES:
+            case_id = f"{push.name}_{mode}"
+            doc = _document(push, mode, case_id)
+            cases.append(
+                SweepCase(
+                    case_id=case_id,
+                    controller=mode,
+                    gait="base",
+                    ground=push.ground,
+                    step=push.step,
+                    force_n=push.force_n,
+                    direction_deg=push.direction_deg,
+                    phase=push.phase,
+                    duration_s=push.duration_s,
+                    document=doc,
+                    text=dump_yaml(doc),
+                )
+            )
+    cases.sort(key=lambda c: c.case_id)
+    return cases
+
+
+@dataclass(frozen=True)
+class SetTally:
+    """Outcomes of one seed's set (or of all of them: seed None)."""
+
+    seed: int | None
+    pushes: int
+    ankle_up: int
+    ankle_arrived: int
+    stepping_up: int
+    stepping_arrived: int
+    saved: tuple[str, ...]
+    """Pushes that stepping keeps and fixed footholds lose."""
+    lost: tuple[str, ...]
+    """Pushes that fixed footholds keep and stepping loses."""
+    incomplete: tuple[str, ...]
+    """Pushes without both rows (a case failed, or the set was interrupted)."""
+
+
+def tally(
+    pushes: Sequence[HeldOutPush], rows: Sequence[Mapping[str, str]], seed: int | None = None
+) -> SetTally:
+    """Count the outcomes of `pushes` (of `seed` only, if given) in the results `rows`."""
+    by_id = {row["case_id"]: row for row in rows}
+    mine = [p for p in pushes if seed is None or p.seed == seed]
+    up = {m: 0 for m in MODES}
+    arrived = {m: 0 for m in MODES}
+    saved, lost, incomplete = [], [], []
+    for push in mine:
+        ankle = by_id.get(f"{push.name}_ankle")
+        stepping = by_id.get(f"{push.name}_stepping")
+        if ankle is None or stepping is None:
+            incomplete.append(push.name)
+            continue
+        for mode, row in (("ankle", ankle), ("stepping", stepping)):
+            up[mode] += row["fell"] == "false"
+            arrived[mode] += row["arrived"] == "true"
+        if ankle["fell"] == "true" and stepping["fell"] == "false":
+            saved.append(push.name)
+        if ankle["fell"] == "false" and stepping["fell"] == "true":
+            lost.append(push.name)
+    return SetTally(
+        seed=seed,
+        pushes=len(mine),
+        ankle_up=up["ankle"],
+        ankle_arrived=arrived["ankle"],
+        stepping_up=up["stepping"],
+        stepping_arrived=arrived["stepping"],
+        saved=tuple(saved),
+        lost=tuple(lost),
+        incomplete=tuple(incomplete),
+    )
+
+
+def summary_markdown(pushes: Sequence[HeldOutPush], rows: Sequence[Mapping[str, str]]) -> str:
+    """A table per seed and in all: walks that stay up (of them, arrive), saves and losses."""
+    seeds = sorted({p.seed for p in pushes})
+    tallies = [tally(pushes, rows, s) for s in seeds]
+    if len(seeds) > 1:
+        tallies.append(tally(pushes, rows))
+    lines = [
+        "| seed | pushes | fixed footholds: up (arrive) | stepping: up (arrive) | saved | lost |",
+        "|---|---|---|---|---|---|",
+    ]
+    for t in tallies:
+        lines.append(
+            f"| {'all' if t.seed is None else t.seed} | {t.pushes - len(t.incomplete)} | "
+            f"{t.ankle_up} ({t.ankle_arrived}) | {t.stepping_up} ({t.stepping_arrived}) | "
+            f"{len(t.saved)} | {len(t.lost)} |"
+        )
+    everything = tallies[-1]
+    by_name = {p.name: p for p in pushes}
+    if everything.lost:
+        lines += ["", "Kept by fixed footholds, lost with stepping:", ""]
+        lines += [f"- {name}: {by_name[name].describe()}" for name in everything.lost]
+    if everything.incomplete:
+        lines += ["", f"Without both results ({len(everything.incomplete)}): rerun to retry."]
+        lines += [f"- {name}" for name in everything.incomplete]
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,67 @@
+"""`walker-sim held-out`: seeded random pushes, fixed footholds against stepping.
+
+Exit codes as `walker-sim sweep`: 0 every case has a row, 2 bad input, 3 some cases failed with
+an internal error (rerun to retry them), 130 interrupted (rerun to resume).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from walker_sim.cli.case_runs import (
+    EXIT_INPUT,
+    DaskOption,
+    WorkersOption,
+    exit_on_failures,
+    make_executor,
+    resolve_workers,
+    run_with_progress,
+)
+
+SUMMARY_FILE = "summary.md"
+
+
+def register(app: typer.Typer) -> None:
+    @app.command("held-out")
+    def held_out(
+        seed: Annotated[
+            list[int],
+            typer.Option(help="Seed of a set (repeat for several; the docs use 2026-2038)."),
+        ],
+        out: Annotated[Path, typer.Option(help="Output folder (results.csv, cases/, summary.md).")],
+        count: Annotated[int, typer.Option(min=1, help="Pushes per seed.")] = 40,
+        workers: WorkersOption = None,
+        dask: DaskOption = None,
+    ) -> None:
+        """Run the held-out push sets of the given seeds with fixed footholds and with stepping
+        (two walks per push, resumable) and tabulate what stepping saves and loses
+        (walker_sim/analysis/held_out.py; about 8 minutes per 40 pushes on 2 cores)."""
+        from walker_sim.analysis.held_out import draw_pushes, held_out_cases, summary_markdown
+        from walker_sim.sweep.execute import run_cases
+
+        workers = resolve_workers(workers, dask)
+        if len(set(seed)) != len(seed):
+            typer.echo(f"error: --seed repeats a value: {sorted(seed)}", err=True)
+            raise typer.Exit(EXIT_INPUT)
+        pushes = [p for s in seed for p in draw_pushes(s, count)]
+        cases = held_out_cases(pushes)
+        summary = run_with_progress(
+            "held-out " + ",".join(str(s) for s in seed),
+            out,
+            lambda progress: run_cases(
+                cases, out, make_executor(workers, dask), progress=progress, heatmaps=False
+            ),
+        )
+        from walker_sim.sweep.results import read_rows
+
+        table = summary_markdown(pushes, read_rows(summary.results_path))
+        (out / SUMMARY_FILE).write_text(table, encoding="utf-8")
+        typer.echo(table, nl=False)
+        typer.echo(
+            f"{summary.total} cases: {summary.ran} run, {summary.reused} reused; "
+            f"table in {summary.results_path}, summary in {out / SUMMARY_FILE}"
+        )
+        exit_on_failures(summary)

@@ -38,7 +38,7 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         """Run the held-out push sets of the given seeds with fixed footholds and with stepping
         (two walks per push, resumable) and tabulate what stepping saves and loses
-        (walker_sim/analysis/held_out.py; about 8 minutes per 40 pushes on 2 cores)."""
+        (walker_sim/analysis/held_out.py; about 4 minutes per 40 pushes on 2 cores)."""
         from walker_sim.analysis.held_out import draw_pushes, held_out_cases, summary_markdown
         from walker_sim.sweep.execute import run_cases
 

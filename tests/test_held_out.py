@@ -47,9 +47,11 @@ def test_draws_stay_in_their_ranges() -> None:
     assert {p.ground for p in pushes} == {"rigid", "lawn"}
 
 
-def test_an_empty_set_is_refused() -> None:
+def test_an_empty_set_and_a_negative_seed_are_refused() -> None:
     with pytest.raises(InputError, match="at least 1 push"):
         draw_pushes(2026, 0)
+    with pytest.raises(InputError, match="integer >= 0, got -1"):
+        draw_pushes(-1)
 
 
 def test_each_push_gives_an_ankle_and_a_stepping_walk() -> None:
@@ -140,7 +142,11 @@ def test_cli_runs_a_set_and_resumes(tmp_path: Path) -> None:
     assert again.exit_code == 0 and "2 cases: 0 run, 2 reused" in again.output
 
 
-def test_cli_refuses_a_repeated_seed(tmp_path: Path) -> None:
-    args = ["held-out", "--seed", "5", "--seed", "5", "--out", str(tmp_path)]
+@pytest.mark.parametrize(
+    ("seeds", "message"), [(["5", "5"], "repeats"), (["-1"], "integer >= 0, got -1")]
+)
+def test_cli_refuses_bad_seeds(tmp_path: Path, seeds: list[str], message: str) -> None:
+    args = ["held-out", *(a for s in seeds for a in ("--seed", s)), "--out", str(tmp_path)]
     result = CliRunner().invoke(app, args)
-    assert result.exit_code == 2 and "repeats" in result.output
+    assert result.exit_code == 2 and message in result.output
+    assert not (tmp_path / "results.csv").exists()

@@ -86,6 +86,8 @@ def draw_pushes(seed: int, count: int = 40) -> list[HeldOutPush]:
     """The first `count` pushes of the set of `seed` (a longer set starts with a shorter one)."""
     if count < 1:
         raise InputError(f"a held-out set needs at least 1 push, got count = {count}")
+    if seed < 0:
+        raise InputError(f"a held-out set's seed is an integer >= 0, got {seed}")
     rng = np.random.default_rng(seed)
     pushes = []
     for index in range(count):

@@ -20,6 +20,7 @@ from walker_sim.cli.case_runs import (
     resolve_workers,
     run_with_progress,
 )
+from walker_sim.errors import InputError
 
 SUMMARY_FILE = "summary.md"
 
@@ -46,7 +47,11 @@ def register(app: typer.Typer) -> None:
         if len(set(seed)) != len(seed):
             typer.echo(f"error: --seed repeats a value: {sorted(seed)}", err=True)
             raise typer.Exit(EXIT_INPUT)
-        pushes = [p for s in seed for p in draw_pushes(s, count)]
+        try:
+            pushes = [p for s in seed for p in draw_pushes(s, count)]
+        except InputError as exc:
+            typer.echo(f"error: {exc}", err=True)
+            raise typer.Exit(EXIT_INPUT) from None
         cases = held_out_cases(pushes)
         summary = run_with_progress(
             "held-out " + ",".join(str(s) for s in seed),

@@ -25,12 +25,13 @@ from typing import Any
 
 import numpy as np
 
+from walker_sim.core.capture_point import LAW_NAMES
 from walker_sim.errors import InputError
 from walker_sim.sweep.cases import SweepCase, dump_yaml
 
+#: Drawn by index: the order is part of every set's definition (not shared with other lists).
 LAWS = ("cps", "cpt", "ecps", "ecpt")
 GROUNDS = ("rigid", "lawn")
-LAW_NAMES = {"cps": "CPS", "cpt": "CPT", "ecps": "eCPS", "ecpt": "eCPT"}
 MODES = ("ankle", "stepping")
 FORCE_RANGE_N = (30.0, 160.0)
 DURATION_RANGE_S = (0.1, 0.5)

@@ -21,7 +21,7 @@ if TYPE_CHECKING:  # the run machinery is imported when a command runs, not at C
     from walker_sim.sweep.execute import Executor, ProgressCallback, SweepSummary
     from walker_sim.sweep.results import Row
 
-EXIT_OK, EXIT_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED = 0, 2, 3, 130
+EXIT_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED = 2, 3, 130
 
 WorkersOption = Annotated[
     int | None,

@@ -42,6 +42,8 @@ ArrayOrFloat = TypeVar("ArrayOrFloat", float, NDArray[np.float64])
 XY = tuple[float, float]
 
 LAW_KINDS: tuple[LawKind, ...] = ("cps", "cpt", "ecps", "ecpt", "open_loop")
+#: How the paper writes each law (tables, reports, summaries).
+LAW_NAMES: dict[str, str] = {"cps": "CPS", "cpt": "CPT", "ecps": "eCPS", "ecpt": "eCPT"}
 #: CPT horizon as a fraction of T_step (Sec. IV.B: dT = 0.05 T_step).
 CPT_DEFAULT_STEP_FRACTION = 0.05
 #: Times this close to a virtual step boundary count as its start [s].

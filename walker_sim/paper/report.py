@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 from typing import Any
 
-_NAMES = {"cps": "CPS", "cpt": "CPT", "ecps": "eCPS", "ecpt": "eCPT"}
+from walker_sim.core.capture_point import LAW_NAMES as _NAMES
 
 
 def _f(v: Any, fmt: str = ".2f") -> str:

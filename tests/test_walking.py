@@ -46,6 +46,9 @@ def test_estimator_matches_ground_truth_standing_and_pushed(standing) -> None:
     est, gt = estimator.update(data), truth.update(scene.mj_model, data)
     np.testing.assert_allclose(est.com_m, gt.com_m, atol=2e-3)
     np.testing.assert_allclose(est.zmp_xy_m, gt.zmp_xy_m, atol=3e-3)
+    # Sole orientations from the IMU and the encoders match the sole sites' (they set the
+    # step adjustment's tilt clearance).
+    np.testing.assert_allclose(est.sole_rotation, gt.sole_rotation, atol=2e-3)
     assert abs(est.total_force_z_n - 46.0 * 9.81) < 40.0  # the feet's own weight is not seen
     data.xfrc_applied[robot.pelvis_body_id, 0] = 60.0
     worst = np.zeros(3)

@@ -45,6 +45,10 @@ class StateEstimate:
     total_force_z_n: float = 0.0
     pelvis_position_m: NDArray[np.float64] = field(default_factory=lambda: np.zeros(3))
     sole_position_m: NDArray[np.float64] = field(default_factory=lambda: np.zeros((2, 3)))
+    sole_rotation: NDArray[np.float64] = field(
+        default_factory=lambda: np.tile(np.eye(3), (2, 1, 1))
+    )
+    """(2, 3, 3): each sole's orientation in the world (columns: its x, y, z axes)."""
 
     def copy_from(self, other: StateEstimate) -> None:
         self.com_m[:] = other.com_m
@@ -56,6 +60,7 @@ class StateEstimate:
         self.total_force_z_n = other.total_force_z_n
         self.pelvis_position_m[:] = other.pelvis_position_m
         self.sole_position_m[:] = other.sole_position_m
+        self.sole_rotation[:] = other.sole_rotation
 
 
 def zmp_from_wrenches(
@@ -116,7 +121,6 @@ class KinematicEstimator:
         self._anchor_world_m = np.zeros(3)
         self._has_estimate = False
         self._wrenches = np.zeros((2, 6))
-        self._sole_rot = np.zeros((2, 3, 3))
         self._rot = np.zeros(9)
         self.estimate = StateEstimate()
 
@@ -178,11 +182,11 @@ class KinematicEstimator:
         for i, frame in enumerate(self._sole_frames):
             placement = pin.updateFramePlacement(model, pdata, frame)
             est.sole_position_m[i] = placement.translation
-            self._sole_rot[i] = placement.rotation
+            est.sole_rotation[i] = placement.rotation
         est.foot_force_z_n[:] = self._wrenches[:, 2]
         self._has_estimate = True
         est.zmp_valid, est.total_force_z_n = zmp_from_wrenches(
-            self._wrenches, est.sole_position_m, self._sole_rot, self._min_force, est.zmp_xy_m
+            self._wrenches, est.sole_position_m, est.sole_rotation, self._min_force, est.zmp_xy_m
         )
         return est
 
@@ -215,6 +219,7 @@ class GroundTruth:
         est.pelvis_position_m[:] = data.xpos[self._root_body]
         for i, foot in enumerate(self._robot.feet):
             est.sole_position_m[i] = data.site_xpos[foot.sole_site_id]
+            est.sole_rotation[i] = data.site_xmat[foot.sole_site_id].reshape(3, 3)
         est.foot_force_z_n[:] = 0.0
         total = px = py = 0.0
         for i in range(data.ncon):

@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 from walker_sim.control.step_adjustment import (
+    AdjustedSwing,
     Adjustment,
     StepAdjuster,
     StepAdjustmentParams,
@@ -19,10 +20,11 @@ from walker_sim.control.step_adjustment import (
     clamp_to_reach,
     predicted_com_xy_m,
     replanned_swing,
+    sole_corner_drop_m,
     support_zmp_and_offset_xy_m,
 )
 from walker_sim.control.swing import SwingTrajectory
-from walker_sim.core.footsteps import Foothold
+from walker_sim.core.footsteps import Foothold, FootstepPlan
 from walker_sim.core.zmp import SupportPolygon, foot_rectangle_xy_m
 from walker_sim.errors import InputError, ScenarioError
 from walker_sim.logs.reader import iter_messages
@@ -111,22 +113,28 @@ def test_com_reach_shortens_a_move_but_never_turns_it_round() -> None:
     assert out == pytest.approx([0.3, 0.15])
 
 
-def test_a_forward_push_steps_no_further_than_the_com_reaches() -> None:
+def _step_2_swing() -> tuple[FootstepPlan, SupportPolygon, SwingTrajectory]:
+    """A 4-step plan of 0.25 m steps, the stance sole of step 2 and its swing (3.0 s, 0.84 s)."""
     from walker_sim.core.footsteps import GaitParams, plan_footsteps
 
     plan = plan_footsteps(GaitParams(steps=4, step_length_m=0.25), OMEGA)
-    stance, landing = plan.footholds[2], plan.footholds[3]
+    stance, start, landing = plan.footholds[2], plan.footholds[1], plan.footholds[3]
     support = SupportPolygon.from_vertices(
         foot_rectangle_xy_m(stance.position_xy_m, 0.1675, 0.11, stance.yaw_rad)
     )
     swing = SwingTrajectory.plan(
         3.0,
         0.84,
-        np.array([plan.footholds[1].position_xy_m[0], plan.footholds[1].position_xy_m[1], 0.0]),
-        np.array([landing.position_xy_m[0], landing.position_xy_m[1], 0.0]),
+        np.array([*start.position_xy_m, 0.0]),
+        np.array([*landing.position_xy_m, 0.0]),
         0.05,
     )
-    p_ref = np.array(stance.position_xy_m)
+    return plan, support, swing
+
+
+def test_a_forward_push_steps_no_further_than_the_com_reaches() -> None:
+    plan, support, swing = _step_2_swing()
+    p_ref = np.array(plan.footholds[2].position_xy_m)
     cp_ref = p_ref + np.array([0.05, 0.0])
     cp = cp_ref + np.array([0.15, 0.0])  # a hard forward push
     args = (3.6, plan, 2, cp, cp_ref, p_ref, support, swing, np.array([0.3, 0.1]), 0.0, 400.0)
@@ -139,7 +147,7 @@ def test_a_forward_push_steps_no_further_than_the_com_reaches() -> None:
     p_edge = np.array(support.project_point(float(p_ref[0]) + 1.0, float(p_ref[1])))
     com_td = predicted_com_xy_m(com, cp, p_edge, OMEGA, time_left)
     assert limited.landing_xy_m[0] == pytest.approx(com_td[0] + 0.15)
-    assert landing.position_xy_m[0] < limited.landing_xy_m[0] < free.landing_xy_m[0]
+    assert plan.footholds[3].position_xy_m[0] < limited.landing_xy_m[0] < free.landing_xy_m[0]
 
 
 def _retiming_case() -> tuple[dict[str, Any], SupportPolygon, SwingTrajectory, Foothold, Foothold]:
@@ -317,6 +325,55 @@ def test_replanned_swing_is_continuous_holds_clearance_and_lands_at_rest() -> No
         h = 1e-6
         fd = (new.height(t + h)[0] - new.height(t - h)[0]) / (2 * h)
         assert fd == pytest.approx(new.height(t)[1], abs=1e-5)
+
+
+def _rotation_rpy(roll: float, pitch: float, yaw: float) -> np.ndarray:
+    cr, sr, cp, sp, cy, sy = (f(a) for a in (roll, pitch, yaw) for f in (math.cos, math.sin))
+    rx = np.array([[1.0, 0.0, 0.0], [0.0, cr, -sr], [0.0, sr, cr]])
+    ry = np.array([[cp, 0.0, sp], [0.0, 1.0, 0.0], [-sp, 0.0, cp]])
+    rz = np.array([[cy, -sy, 0.0], [sy, cy, 0.0], [0.0, 0.0, 1.0]])
+    return rz @ ry @ rx
+
+
+@pytest.mark.parametrize(
+    "roll, pitch, yaw", [(0.0, 0.0, 0.3), (0.0, -0.12, 0.0), (-0.05, -0.12, 0.4), (0.2, 0.1, -1.0)]
+)
+def test_sole_corner_drop_is_how_far_the_lowest_corner_is_below_the_centre(
+    roll: float, pitch: float, yaw: float
+) -> None:
+    half = np.array([0.11, 0.055])
+    rotation = _rotation_rpy(roll, pitch, yaw)
+    corners = [
+        rotation @ np.array([sx * half[0], sy * half[1], 0.0]) for sx in (-1, 1) for sy in (-1, 1)
+    ]
+    lowest = min(float(c[2]) for c in corners)
+    assert sole_corner_drop_m(rotation, half) == pytest.approx(-lowest, abs=1e-12)
+    if roll == pitch == 0.0:
+        assert sole_corner_drop_m(rotation, half) == pytest.approx(0.0, abs=1e-12)
+
+
+def test_a_tilted_swing_sole_is_held_higher_by_its_corner_drop() -> None:
+    plan, support, swing = _step_2_swing()
+    p_ref = np.array(plan.footholds[2].position_xy_m)
+    cp_ref = p_ref + np.array([0.05, 0.0])
+    cp = cp_ref + np.array([0.0, 0.12])  # a lateral push toward the swinging foot
+    t_s = 3.7  # late in the swing: the reference sole is below the 60 % clearance
+    z_now = swing.height(t_s)[0] - swing.ground_z_m
+    assert z_now < 0.6 * 0.05
+    args = (t_s, plan, 2, cp, cp_ref, p_ref, support, swing, np.array([0.3, 0.1]), 0.0, 400.0)
+
+    def hold_height_m(params: StepAdjustmentParams, drop_m: float) -> float:
+        adjustment = StepAdjuster(params, OMEGA).update(*args, swing_sole_drop_m=drop_m)
+        assert adjustment is not None and isinstance(adjustment.swing, AdjustedSwing)
+        new = adjustment.swing
+        return new.height(new.start_time_s + new.arrival_s)[0] - new.ground_z_m
+
+    off = StepAdjustmentParams()
+    assert not off.tilt_clearance  # an option: the default swing holds the sole's centre
+    assert hold_height_m(off, 0.014) == pytest.approx(0.6 * 0.05, abs=1e-12)
+    on = replace(off, tilt_clearance=True)
+    assert hold_height_m(on, 0.0) == pytest.approx(0.6 * 0.05, abs=1e-12)
+    assert hold_height_m(on, 0.014) == pytest.approx(0.6 * 0.05 + 0.014, abs=1e-12)
 
 
 def test_random_push_direction_is_seeded_and_keeps_the_magnitude() -> None:

@@ -133,6 +133,13 @@ class StepAdjustmentConfig(StrictModel):
     the CP error by e^(omega t_left), which turns estimator noise into decimetres early on."""
     dead_band_m: Annotated[float, Field(ge=0.0, le=0.5, allow_inf_nan=False)] = 0.04
     """A predicted landing offset up to this size leaves the step where it was planned."""
+    tilt_clearance: bool = False
+    """A re-planned swing holds the lowest corner of its sole at the clearance (60 % of the swing
+    height), from the swing sole's measured tilt, instead of its centre. Under a backward push
+    the body and the swing foot pitch back together, and a heel held at the centre's clearance
+    struck the lawn while the foot still moved back (docs/step_adjustment.md, "A tilted swing
+    foot"). Off by default: on the held-out pushes it keeps 2 walks that stepping lost and loses
+    1 other, and it moves results of the push-recovery scenarios both ways."""
     adapt_timing: bool = True
     """Also land earlier than planned when the reach limits leave the landing point more than
     2 cm short of where the CP asks for it (step timing adaptation; false: the plan's timing)."""

@@ -135,6 +135,7 @@ def step_adjustment_params(
         landing_dead_band_m=touchdown_replan_m,
         predict=config.enabled,
         adapt_timing=config.adapt_timing,
+        tilt_clearance=config.tilt_clearance,
         min_retimed_time_left_s=config.min_retimed_time_left_s,
         max_swing_speed_m_s=config.max_swing_speed_m_s,
         max_extra_steps=config.max_extra_steps,

@@ -60,6 +60,12 @@ the ground, made forward-adjusted feet strike the ground short of their target, 
 before it, and 0.1 to 0.17 s early: a foot moving fast near the ground catches it. Settling
 0.1 s before touchdown instead of 0.05 s let a pushed robot wait longer for its foot: CPT's
 forward threshold with stepping was 85 N instead of 125 N with the stance-foot reach alone.)
+With ``tilt_clearance`` (an option since stop 28, off by default) it is the lowest corner of the
+sole, not its centre, that is held at the clearance: the height grows by how far the measured tilt
+of the swing sole (IMU and encoders) drops that corner, hx |R_zx| + hy |R_zy|. The IK places the
+feet on its own upright model, so a body that a backward push pitches back 0.1 rad tilts the swing
+foot with it and lowers its heel by about 1.5 cm: in a traced walk the heel struck the lawn while
+the foot still moved back at 1.5 m/s, and the robot fell.
 
 In the double support after a landing that a prediction moved, the desired ZMP is kept where
 each foot carries at least ``min_double_support_load`` of the weight (a foot's share being the
@@ -121,6 +127,9 @@ class StepAdjustmentParams:
     min_replan_interval_s: float = 0.01
     contact_force_n: float = 30.0  # a swing foot carrying more is on the ground: hold its target
     swing_settle_s: float = 0.05  # a re-planned swing reaches its landing point this long early
+    # A re-planned swing holds the lowest corner of its sole, not its centre, at the clearance:
+    # the clearance grows by how far the measured tilt of the swing sole drops that corner.
+    tilt_clearance: bool = False
     landed_swing_settle_s: float = 0.10  # the same, for a swing re-planned to where a foot landed
     adapt_timing: bool = True  # also land earlier when the reach limits leave the CP unabsorbed
     min_retimed_time_left_s: float = 0.20  # an earlier touchdown leaves at least this much swing
@@ -366,6 +375,15 @@ class AdjustedSwing(SwingTrajectory):
         return float(ddpowers @ self.vertical_coefficients[:, column])
 
 
+def sole_corner_drop_m(rotation: NDArray[np.float64], half_size_m: NDArray[np.float64]) -> float:
+    """How far the lowest corner of a rectangular sole lies below its centre [m]: with the
+    sole's x and y axes (columns of ``rotation``, world frame) tilted, the corner at
+    (±hx, ±hy) drops by hx |R_zx| + hy |R_zy|."""
+    return float(half_size_m[0]) * abs(float(rotation[2, 0])) + float(half_size_m[1]) * abs(
+        float(rotation[2, 1])
+    )
+
+
 def replanned_swing(
     swing: SwingTrajectory,
     time_s: float,
@@ -477,10 +495,14 @@ class StepAdjuster:
         swing_foot_force_z_n: float,
         stance_foot_force_z_n: float = math.inf,
         com_m: NDArray[np.float64] | None = None,
+        swing_sole_drop_m: float = 0.0,
     ) -> Adjustment | None:
         """The re-planned walk if step ``step_index`` (in single support at ``time_s``) must land
         elsewhere, else None. ``com_m``: the measured CoM (x, y used), for the reach limit
         relative to the CoM at touchdown (None: that limit is not applied).
+        ``swing_sole_drop_m``: how far the lowest corner of the swing sole is below its centre,
+        measured (:func:`sole_corner_drop_m`); with ``tilt_clearance`` a re-planned swing holds
+        its sole that much higher.
 
         A swing foot loaded by the ground in the second half of its swing has landed early: the
         plan then moves to where it is (:meth:`touchdown`) and the step is no longer adjusted.
@@ -563,6 +585,11 @@ class StepAdjuster:
                 time_s,
                 np.array([*landing.position_xy_m, landing.yaw_rad]),
                 self.params.swing_settle_s,
+                clearance_m=(
+                    0.6 * swing.height_m + max(swing_sole_drop_m, 0.0)
+                    if params.tilt_clearance
+                    else None
+                ),
                 end_time_s=swing.end_time_s - earlier if earlier > 0.0 else None,
             ),
             target,

@@ -22,7 +22,12 @@ from walker_sim.control.continuous_ds import ContinuousDsReference
 from walker_sim.control.estimator import StateEstimate
 from walker_sim.control.gait_reference import GaitReference, GaitSample
 from walker_sim.control.gravity_feedforward import GravityFeedforward
-from walker_sim.control.step_adjustment import Adjustment, StepAdjuster, StepAdjustmentParams
+from walker_sim.control.step_adjustment import (
+    Adjustment,
+    StepAdjuster,
+    StepAdjustmentParams,
+    sole_corner_drop_m,
+)
 from walker_sim.control.zmp_control import ZmpController
 from walker_sim.core.capture_point import (
     LawSpec,
@@ -396,6 +401,14 @@ class WalkingController:
                 float(est.foot_force_z_n[sample.swing_foot]),
                 float(est.foot_force_z_n[1 - sample.swing_foot]),
                 com_m=est.com_m,
+                swing_sole_drop_m=(
+                    sole_corner_drop_m(
+                        est.sole_rotation[sample.swing_foot],
+                        self.robot.feet[sample.swing_foot].sole_half_size_m,
+                    )
+                    if adjuster.params.tilt_clearance
+                    else 0.0
+                ),
             )
         if adjustment is None:
             return False

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import re
 from pathlib import Path
 
 import pytest
@@ -13,6 +14,7 @@ from walker_sim.analysis.held_out import (
     HeldOutPush,
     draw_pushes,
     held_out_cases,
+    parse_stepping_options,
     summary_markdown,
     tally,
 )
@@ -72,6 +74,37 @@ def test_each_push_gives_an_ankle_and_a_stepping_walk() -> None:
         assert p.force_n == (-131.4, 89.9, 0.0) and p.duration_s == 0.143
         assert (p.start.step, p.start.phase, p.body) == (3, 0.413, "pelvis")
         assert scenario.expect.fall is False
+
+
+def test_stepping_options_go_into_the_stepping_walks_only() -> None:
+    push = draw_pushes(2037)[21]
+    options = parse_stepping_options(["tilt_clearance=true", "max_step_backward_m=0.2"])
+    assert options == {"tilt_clearance": True, "max_step_backward_m": 0.2}
+    ankle, stepping = held_out_cases([push], options)
+    plain_ankle, plain_stepping = held_out_cases([push])
+    assert ankle.text == plain_ankle.text  # a rerun with an option reuses the ankle walks
+    assert stepping.text != plain_stepping.text
+    config = parse_scenario(stepping.text, "s.yaml").controller.step_adjustment
+    assert config.enabled and config.tilt_clearance and config.max_step_backward_m == 0.2
+    plain = parse_scenario(plain_stepping.text, "p.yaml").controller.step_adjustment
+    assert not plain.tilt_clearance and plain.max_step_backward_m == 0.15
+    assert "(tilt_clearance: true, max_step_backward_m: 0.2)" in stepping.text
+
+
+@pytest.mark.parametrize(
+    ("items", "message"),
+    [
+        (["tilt"], "expected KEY=VALUE"),
+        (["enabled=false"], "'enabled' is not a setting of controller.step_adjustment"),
+        (["tilt_clearnce=true"], "expected one of: adapt_timing, "),
+        (["tilt_clearance=maybe"], "tilt_clearance: Input should be a valid boolean"),
+        (["max_step_backward_m=-1"], "max_step_backward_m: Input should be greater than 0"),
+        (["adapt_timing=true", "adapt_timing=false"], "'adapt_timing' is given twice"),
+    ],
+)
+def test_bad_stepping_options_are_refused(items: list[str], message: str) -> None:
+    with pytest.raises(InputError, match=re.escape(message)):
+        parse_stepping_options(items)
 
 
 def _row(case_id: str, fell: bool, arrived: bool = False) -> dict[str, str]:
@@ -140,6 +173,11 @@ def test_cli_runs_a_set_and_resumes(tmp_path: Path) -> None:
     assert sorted(p.name for p in (out / "cases").iterdir()) == [f"{i}.yaml" for i in ids]
     again = CliRunner().invoke(app, args)
     assert again.exit_code == 0 and "2 cases: 0 run, 2 reused" in again.output
+    # An option for the stepping walks reruns them alone, into the same folder.
+    tilted = CliRunner().invoke(app, [*args, "--stepping", "tilt_clearance=true"])
+    assert tilted.exit_code == 0 and "2 cases: 1 run, 1 reused" in tilted.output
+    assert "tilt_clearance: true" in (out / "cases" / f"{ids[1]}.yaml").read_text()
+    assert "tilt_clearance" not in (out / "cases" / f"{ids[0]}.yaml").read_text()
 
 
 @pytest.mark.parametrize(
@@ -150,3 +188,12 @@ def test_cli_refuses_bad_seeds(tmp_path: Path, seeds: list[str], message: str) -
     result = CliRunner().invoke(app, args)
     assert result.exit_code == 2 and message in result.output
     assert not (tmp_path / "results.csv").exists()
+
+
+def test_cli_refuses_a_bad_stepping_option_before_running(tmp_path: Path) -> None:
+    args = ["held-out", "--seed", "5", "--stepping", "tilt_clearance=maybe", "--out", str(tmp_path)]
+    result = CliRunner().invoke(app, args)
+    assert result.exit_code == 2, result.output
+    assert "--stepping tilt_clearance=maybe" in result.output
+    assert "Input should be a valid boolean" in result.output
+    assert not (tmp_path / "results.csv").exists() and not (tmp_path / "cases").exists()

@@ -11,7 +11,10 @@ sets of seeds 2026-2027 and 2031-2038: the same seed gives the same pushes
 (``tests/test_held_out.py`` pins one of them).
 
 A walk that fixed footholds keep and stepping loses is the set's figure of merit: "the walks that
-stepping should save must not fall" (issue 8). The cases run through the sweep engine
+stepping should save must not fall" (issue 8). ``stepping_options`` (the CLI's ``--stepping
+KEY=VALUE``) sets fields of ``controller.step_adjustment`` in the stepping walks only, so that a
+set compares an option with fixed footholds; the ankle walks keep their text, and a rerun into the
+same folder reuses them. The cases run through the sweep engine
 (:func:`walker_sim.sweep.execute.run_cases`), so a set is resumable, runs on local processes or
 Dask, and writes ``results.csv`` and ``cases/<id>.yaml`` as a sweep does.
 """
@@ -24,9 +27,13 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+import pydantic
+from ruamel.yaml import YAML
+from ruamel.yaml.error import YAMLError
 
 from walker_sim.core.capture_point import LAW_NAMES
 from walker_sim.errors import InputError
+from walker_sim.scenario import StepAdjustmentConfig
 from walker_sim.sweep.cases import SweepCase, dump_yaml
 
 #: Drawn by index: the order is part of every set's definition (not shared with other lists).
@@ -107,20 +114,75 @@ def draw_pushes(seed: int, count: int = 40) -> list[HeldOutPush]:
     return pushes
 
 
-def _document(push: HeldOutPush, mode: str, case_id: str) -> dict[str, Any]:
+def parse_stepping_options(items: Sequence[str]) -> dict[str, Any]:
+    """``KEY=VALUE`` settings of ``controller.step_adjustment`` for the stepping walks, each
+    value read as a YAML scalar (``true``, ``0.2``, ``null``), checked against the scenario
+    schema. Raises InputError naming the item, the key and what was expected."""
+    fields = sorted(set(StepAdjustmentConfig.model_fields) - {"enabled"})
+    yaml = YAML(typ="safe")
+    options: dict[str, Any] = {}
+    for item in items:
+        key, sep, raw = item.partition("=")
+        key = key.strip()
+        if not sep or not key:
+            raise InputError(f"--stepping {item!r}: expected KEY=VALUE, e.g. tilt_clearance=true")
+        if key not in fields:
+            raise InputError(
+                f"--stepping {item!r}: {key!r} is not a setting of controller.step_adjustment "
+                f"(expected one of: {', '.join(fields)})"
+            )
+        if key in options:
+            raise InputError(f"--stepping {item!r}: {key!r} is given twice")
+        try:
+            options[key] = yaml.load(raw) if raw.strip() else None
+        except YAMLError as exc:
+            raise InputError(f"--stepping {item!r}: the value is not YAML ({exc})") from None
+    try:
+        StepAdjustmentConfig.model_validate({"enabled": True, **options})
+    except pydantic.ValidationError as exc:
+        problems = "; ".join(
+            f"{'.'.join(str(part) for part in err['loc'])}: {err['msg']}" for err in exc.errors()
+        )
+        raise InputError(
+            f"--stepping {' '.join(items)}: controller.step_adjustment {problems}"
+        ) from None
+    return options
+
+
+def _scalar_text(value: Any) -> str:
+    if value is None:
+        return "null"
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    return f"{value:g}" if isinstance(value, float) else str(value)
+
+
+def _format_options(options: Mapping[str, Any]) -> str:
+    return ", ".join(f"{key}: {_scalar_text(value)}" for key, value in options.items())
+
+
+def _document(
+    push: HeldOutPush, mode: str, case_id: str, stepping_options: Mapping[str, Any]
+) -> dict[str, Any]:
+    if mode == "ankle":
+        how = "fixed footholds."
+    elif stepping_options:
+        how = f"with online step adjustment ({_format_options(stepping_options)})."
+    else:
+        how = "with online step adjustment."
+    step_adjustment: dict[str, Any] = {"enabled": mode == "stepping"}
+    if mode == "stepping":
+        step_adjustment.update(stepping_options)
     return {
         "name": case_id,
-        "description": (
-            f"Held-out push {push.index} of seed {push.seed}: {push.describe()}; "
-            + ("fixed footholds." if mode == "ankle" else "with online step adjustment.")
-        ),
+        "description": f"Held-out push {push.index} of seed {push.seed}: {push.describe()}; {how}",
         "model": "walker",
         "seed": 7,
         "gait": dict(GAIT),
         "controller": {
             "sagittal": {"law": push.law},
             "lateral": {"law": push.law},
-            "step_adjustment": {"enabled": mode == "stepping"},
+            "step_adjustment": step_adjustment,
         },
         "walker": {"ground": {"kind": push.ground}},
         "pushes": [
@@ -135,13 +197,17 @@ def _document(push: HeldOutPush, mode: str, case_id: str) -> dict[str, Any]:
     }
 
 
-def held_out_cases(pushes: Sequence[HeldOutPush]) -> list[SweepCase]:
-    """Two cases per push (``ankle``, ``stepping``), sorted by case id."""
+def held_out_cases(
+    pushes: Sequence[HeldOutPush], stepping_options: Mapping[str, Any] | None = None
+) -> list[SweepCase]:
+    """Two cases per push (``ankle``, ``stepping``), sorted by case id; ``stepping_options``
+    (from :func:`parse_stepping_options`) go into the stepping walks' step adjustment."""
+    options = dict(stepping_options or {})
     cases = []
     for push in pushes:
         for mode in MODES:
             case_id = f"{push.name}_{mode}"
-            doc = _document(push, mode, case_id)
+            doc = _document(push, mode, case_id, options)
             cases.append(
                 SweepCase(
                     case_id=case_id,

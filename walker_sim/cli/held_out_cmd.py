@@ -34,13 +34,26 @@ def register(app: typer.Typer) -> None:
         ],
         out: Annotated[Path, typer.Option(help="Output folder (results.csv, cases/, summary.md).")],
         count: Annotated[int, typer.Option(min=1, help="Pushes per seed.")] = 40,
+        stepping: Annotated[
+            list[str] | None,
+            typer.Option(
+                metavar="KEY=VALUE",
+                help="A controller.step_adjustment setting for the stepping walks only (repeat; "
+                "e.g. tilt_clearance=true). The fixed-foothold walks are unchanged and reused.",
+            ),
+        ] = None,
         workers: WorkersOption = None,
         dask: DaskOption = None,
     ) -> None:
         """Run the held-out push sets of the given seeds with fixed footholds and with stepping
         (two walks per push, resumable) and tabulate what stepping saves and loses
         (walker_sim/analysis/held_out.py; about 4 minutes per 40 pushes on 2 cores)."""
-        from walker_sim.analysis.held_out import draw_pushes, held_out_cases, summary_markdown
+        from walker_sim.analysis.held_out import (
+            draw_pushes,
+            held_out_cases,
+            parse_stepping_options,
+            summary_markdown,
+        )
         from walker_sim.sweep.execute import run_cases
 
         workers = resolve_workers(workers, dask)
@@ -49,10 +62,11 @@ def register(app: typer.Typer) -> None:
             raise typer.Exit(EXIT_INPUT)
         try:
             pushes = [p for s in seed for p in draw_pushes(s, count)]
+            options = parse_stepping_options(stepping or [])
         except InputError as exc:
             typer.echo(f"error: {exc}", err=True)
             raise typer.Exit(EXIT_INPUT) from None
-        cases = held_out_cases(pushes)
+        cases = held_out_cases(pushes, options)
         summary = run_with_progress(
             "held-out " + ",".join(str(s) for s in seed),
             out,

@@ -16,6 +16,7 @@ import numpy as np
 from walker_sim.logs.reader import Series, read_series
 from walker_sim.runner import run_scenario
 from walker_sim.scenario import load_scenario
+from walker_sim.shipped import shipped_file
 
 SCENARIOS = {
     "cpt": Path("scenarios/walker/paper_robot_cpt_lawn.yaml"),
@@ -62,7 +63,7 @@ def run_robot_experiment(out_dir: Path, root: Path = Path(".")) -> list[LateralZ
     fig, axes = plt.subplots(2, 1, figsize=(10, 7), sharex=True)
     for ax, (law, path) in zip(axes, SCENARIOS.items(), strict=True):
         log = out_dir / f"{path.stem}.mcap"
-        outcome, _ = run_scenario(load_scenario(root / path), log)
+        outcome, _ = run_scenario(load_scenario(shipped_file(root / path)), log)
         series = read_series(log, {"/com", "/cp", "/zmp"})
         com, cp, zmp = series["/com"], series["/cp"], series["/zmp"]
         results.append(lateral_variation(law, zmp, cp, outcome.fell))

@@ -9,6 +9,7 @@ from typing import Annotated, Any
 import typer
 
 from walker_sim.errors import InputError
+from walker_sim.shipped import shipped_file
 
 EXIT_INPUT = 2
 WALKER_SCENARIOS = (
@@ -20,8 +21,9 @@ LIPM_SCENARIO = Path("scenarios/lipm/nominal_ecps.yaml")
 
 def _default_scenario() -> Path:
     for path in WALKER_SCENARIOS:
-        if path.exists():
-            return path
+        found = shipped_file(path)
+        if found.exists():
+            return found
     return WALKER_SCENARIOS[-1]
 
 
@@ -58,8 +60,8 @@ def register(app: typer.Typer) -> None:
         console = Console()
         path = scenario if scenario is not None else _default_scenario()
         lipm_path = lipm
-        if lipm_path is None and LIPM_SCENARIO.exists():
-            lipm_path = LIPM_SCENARIO
+        if lipm_path is None and shipped_file(LIPM_SCENARIO).exists():
+            lipm_path = shipped_file(LIPM_SCENARIO)
         try:
             loaded = load_scenario(path)
             loaded_lipm = load_scenario(lipm_path) if lipm_path is not None else None

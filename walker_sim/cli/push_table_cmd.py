@@ -7,13 +7,15 @@ from typing import Annotated
 
 import typer
 
+DEFAULT_BASE = Path("scenarios/walker/nominal_ecpt_rigid.yaml")
+
 
 def register(app: typer.Typer) -> None:
     @app.command("push-table")
     def push_table(
         base: Annotated[
             Path, typer.Argument(help="Base walker scenario (gait, ground and laws are varied).")
-        ] = Path("scenarios/walker/nominal_ecpt_rigid.yaml"),
+        ] = DEFAULT_BASE,
         out: Annotated[Path, typer.Option(help="Markdown table to write.")] = Path(
             "push_recovery_table.md"
         ),
@@ -23,5 +25,7 @@ def register(app: typer.Typer) -> None:
         push on a 5 N grid (scanned up from 40 N) is survived, ankle only and with step
         adjustment, beside the LIPM's figures (about 17 minutes on 2 cores)."""
         from walker_sim.analysis.push_recovery import write_table
+        from walker_sim.shipped import shipped_file
 
+        base = shipped_file(base) if base == DEFAULT_BASE else base
         typer.echo(write_table(base, out, workers=workers))

@@ -18,6 +18,7 @@ from walker_sim.errors import InputError, WalkerSimError
 from walker_sim.logs.reader import read_log
 from walker_sim.runner import RunOutcome, Verdict, run_scenario
 from walker_sim.scenario import LoadedScenario, iter_scenario_files, json_schema, load_scenario
+from walker_sim.shipped import shipped_file
 
 EXIT_OK, EXIT_MISMATCH, EXIT_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
 
@@ -130,7 +131,7 @@ def register(app: typer.Typer) -> None:
         out: Annotated[Path, typer.Option(help="Folder for the MCAP logs.")] = Path("runs"),
     ) -> None:
         """Run scenarios, log each to MCAP, and judge each against its expectation."""
-        raise typer.Exit(_execute(scenarios or [DEFAULT_SCENARIO], out))
+        raise typer.Exit(_execute(scenarios or [shipped_file(DEFAULT_SCENARIO)], out))
 
     @app.command()
     def check(

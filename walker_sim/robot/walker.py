@@ -24,6 +24,7 @@ import pinocchio as pin
 
 from walker_sim.errors import ModelError
 from walker_sim.robot import names
+from walker_sim.shipped import CHECKOUT_ROOT
 
 FREE_NQ = 7  # free-joint coordinates: position (3) + quaternion (4)
 FREE_NV = 6  # free-joint velocities: linear (3) + angular (3)
@@ -31,7 +32,7 @@ FREE_NV = 6  # free-joint velocities: linear (3) + angular (3)
 
 def default_mjcf_path() -> Path:
     """The shipped model, ``<repo>/assets/walker/walker.xml`` (works from an editable checkout)."""
-    return Path(__file__).resolve().parents[2] / "assets" / "walker" / "walker.xml"
+    return CHECKOUT_ROOT / "assets" / "walker" / "walker.xml"
 
 
 @dataclass(frozen=True, eq=False)

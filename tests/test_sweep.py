@@ -451,7 +451,7 @@ def test_dask_cluster_gives_the_same_table(walker_sweep: tuple[Path, SweepSummar
     folder, _, table = walker_sweep
     sweep = load_sweep_spec(folder / "spec.yaml")
     with distributed.LocalCluster(
-        n_workers=1, threads_per_worker=1, processes=False, dashboard_address=None
+        n_workers=1, threads_per_worker=1, processes=False, dashboard_address=":0"
     ) as cluster:
         run_sweep(sweep, folder / "dask", DaskExecutor(cluster.scheduler_address), heatmaps=False)
     assert (folder / "dask" / RESULTS_FILE).read_text() == table

@@ -34,7 +34,7 @@ from ruamel.yaml.error import YAMLError
 from walker_sim.core.capture_point import LAW_NAMES
 from walker_sim.errors import InputError
 from walker_sim.scenario import StepAdjustmentConfig
-from walker_sim.sweep.cases import SweepCase, dump_yaml
+from walker_sim.sweep.cases import SweepCase, dump_yaml, yaml_scalar
 
 #: Drawn by index: the order is part of every set's definition (not shared with other lists).
 LAWS = ("cps", "cpt", "ecps", "ecpt")
@@ -149,16 +149,8 @@ def parse_stepping_options(items: Sequence[str]) -> dict[str, Any]:
     return options
 
 
-def _scalar_text(value: Any) -> str:
-    if value is None:
-        return "null"
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    return f"{value:g}" if isinstance(value, float) else str(value)
-
-
 def _format_options(options: Mapping[str, Any]) -> str:
-    return ", ".join(f"{key}: {_scalar_text(value)}" for key, value in options.items())
+    return ", ".join(f"{key}: {yaml_scalar(value)}" for key, value in options.items())
 
 
 def _document(

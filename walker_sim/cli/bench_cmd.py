@@ -60,8 +60,8 @@ def register(app: typer.Typer) -> None:
         console = Console()
         path = scenario if scenario is not None else _default_scenario()
         lipm_path = lipm
-        if lipm_path is None and shipped_file(LIPM_SCENARIO).exists():
-            lipm_path = shipped_file(LIPM_SCENARIO)
+        if lipm_path is None and (shipped_lipm := shipped_file(LIPM_SCENARIO)).exists():
+            lipm_path = shipped_lipm
         try:
             loaded = load_scenario(path)
             loaded_lipm = load_scenario(lipm_path) if lipm_path is not None else None

@@ -167,7 +167,8 @@ def expand_cases(sweep: LoadedSweep) -> list[SweepCase]:
 # A deterministic YAML writer for plain data (block mappings, flow lists of scalars)
 
 
-def _scalar(value: Any) -> str:
+def yaml_scalar(value: Any) -> str:
+    """One scalar as :func:`dump_yaml` writes it (``null``, ``true``, ``0.2``, ``"text"``)."""
     if value is None:
         return "null"
     if isinstance(value, bool):
@@ -217,7 +218,7 @@ def _inline(value: Any) -> str:
         return "{" + ", ".join(f"{k}: {_inline(v)}" for k, v in value.items()) + "}"
     if isinstance(value, list | tuple):
         return "[" + ", ".join(_inline(v) for v in value) + "]"
-    return _scalar(value)
+    return yaml_scalar(value)
 
 
 def dump_yaml(document: Mapping[str, Any]) -> str:

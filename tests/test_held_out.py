@@ -96,7 +96,10 @@ def test_stepping_options_go_into_the_stepping_walks_only() -> None:
     [
         (["tilt"], "expected KEY=VALUE"),
         (["enabled=false"], "'enabled' is not a setting of controller.step_adjustment"),
-        (["tilt_clearnce=true"], "expected one of: adapt_timing, "),
+        (
+            ["tilt_clearnce=true"],
+            "; did you mean 'tilt_clearance'? (expected one of: adapt_timing, ",
+        ),
         (["tilt_clearance=maybe"], "tilt_clearance: Input should be a valid boolean"),
         (["max_step_backward_m=-1"], "max_step_backward_m: Input should be greater than 0"),
         (["adapt_timing=true", "adapt_timing=false"], "'adapt_timing' is given twice"),

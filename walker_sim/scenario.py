@@ -522,6 +522,12 @@ def _format_loc(loc: Sequence[str | int]) -> str:
     return out or "(document)"
 
 
+def nearest_key_hint(key: str, valid: Sequence[str]) -> str:
+    """``"; did you mean 'x'?"`` for the valid key nearest a mistyped one, else ``""``."""
+    close = difflib.get_close_matches(key, valid, n=1, cutoff=0.5)
+    return f"; did you mean {close[0]!r}?" if close else ""
+
+
 def _describe(error: Mapping[str, Any], root: Any) -> tuple[tuple[str | int, ...], str]:
     """Key path and message for one pydantic error, with the nearest valid key for typos."""
     loc = tuple(p for p in error["loc"] if isinstance(p, str | int))
@@ -530,13 +536,13 @@ def _describe(error: Mapping[str, Any], root: Any) -> tuple[tuple[str | int, ...
         parent = _model_at(loc[:-1])
         valid = sorted(parent.model_fields) if parent is not None else []
         key = str(loc[-1])
-        close = difflib.get_close_matches(key, valid, n=1, cutoff=0.5)
-        hint = f"; did you mean {close[0]!r}?" if close else ""
-        return loc, f"unknown key {key!r}{hint} (valid keys: {', '.join(valid)})"
+        return (
+            loc,
+            f"unknown key {key!r}{nearest_key_hint(key, valid)} (valid keys: {', '.join(valid)})",
+        )
     if loc and loc[-1] == "[key]" and loc[:-2] == ("expect", "metrics"):
         key = str(loc[-2])
-        close = difflib.get_close_matches(key, METRIC_NAMES, n=1, cutoff=0.5)
-        hint = f"; did you mean {close[0]!r}?" if close else ""
+        hint = nearest_key_hint(key, METRIC_NAMES)
         return loc[:-1], f"unknown metric {key!r}{hint} (valid: {', '.join(METRIC_NAMES)})"
     if kind == "missing":
         return loc, "required key is missing"

@@ -33,7 +33,7 @@ from ruamel.yaml.error import YAMLError
 
 from walker_sim.core.capture_point import LAW_NAMES
 from walker_sim.errors import InputError
-from walker_sim.scenario import StepAdjustmentConfig
+from walker_sim.scenario import StepAdjustmentConfig, nearest_key_hint
 from walker_sim.sweep.cases import SweepCase, dump_yaml, yaml_scalar
 
 #: Drawn by index: the order is part of every set's definition (not shared with other lists).
@@ -128,8 +128,8 @@ def parse_stepping_options(items: Sequence[str]) -> dict[str, Any]:
             raise InputError(f"--stepping {item!r}: expected KEY=VALUE, e.g. tilt_clearance=true")
         if key not in fields:
             raise InputError(
-                f"--stepping {item!r}: {key!r} is not a setting of controller.step_adjustment "
-                f"(expected one of: {', '.join(fields)})"
+                f"--stepping {item!r}: {key!r} is not a setting of controller.step_adjustment"
+                f"{nearest_key_hint(key, fields)} (expected one of: {', '.join(fields)})"
             )
         if key in options:
             raise InputError(f"--stepping {item!r}: {key!r} is given twice")

@@ -31,7 +31,6 @@ of :mod:`walker_sim.scenario` is reused).
 
 from __future__ import annotations
 
-import difflib
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -61,6 +60,7 @@ from walker_sim.scenario import (
     _to_plain,
     _yaml,
     load_scenario,
+    nearest_key_hint,
 )
 
 
@@ -245,9 +245,10 @@ def _describe(error: Mapping[str, Any]) -> tuple[tuple[str | int, ...], str]:
         parent = _model_at(loc[:-1])
         valid = sorted(parent.model_fields) if parent is not None else []
         key = str(loc[-1])
-        close = difflib.get_close_matches(key, valid, n=1, cutoff=0.5)
-        hint = f"; did you mean {close[0]!r}?" if close else ""
-        return loc, f"unknown key {key!r}{hint} (valid keys: {', '.join(valid)})"
+        return (
+            loc,
+            f"unknown key {key!r}{nearest_key_hint(key, valid)} (valid keys: {', '.join(valid)})",
+        )
     if kind == "missing":
         return loc, "required key is missing"
     message = str(error["msg"])

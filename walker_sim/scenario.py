@@ -470,9 +470,12 @@ def _position(root: Any, path: Sequence[str | int]) -> tuple[int, int] | None:
     return best
 
 
-def _model_at(path: Sequence[str | int]) -> type[BaseModel] | None:
-    """The pydantic model class that the mapping at `path` is validated against."""
-    model: type[BaseModel] | None = Scenario
+def _model_at(
+    path: Sequence[str | int], root_model: type[BaseModel] = Scenario
+) -> type[BaseModel] | None:
+    """The pydantic model class that the mapping at `path` of a `root_model` document is
+    validated against."""
+    model: type[BaseModel] | None = root_model
     annotation: Any = None
     for part in path:
         if isinstance(part, int):
@@ -528,12 +531,15 @@ def nearest_key_hint(key: str, valid: Sequence[str]) -> str:
     return f"; did you mean {close[0]!r}?" if close else ""
 
 
-def _describe(error: Mapping[str, Any], root: Any) -> tuple[tuple[str | int, ...], str]:
-    """Key path and message for one pydantic error, with the nearest valid key for typos."""
+def describe_error(
+    error: Mapping[str, Any], root_model: type[BaseModel] = Scenario
+) -> tuple[tuple[str | int, ...], str]:
+    """Key path and message for one pydantic error of a `root_model` document (a scenario or
+    a sweep spec), with the nearest valid key for typos."""
     loc = tuple(p for p in error["loc"] if isinstance(p, str | int))
     kind = error["type"]
     if kind == "extra_forbidden":
-        parent = _model_at(loc[:-1])
+        parent = _model_at(loc[:-1], root_model)
         valid = sorted(parent.model_fields) if parent is not None else []
         key = str(loc[-1])
         return (
@@ -590,7 +596,7 @@ def parse_scenario(text: str, source: str, default_name: str | None = None) -> S
     try:
         scenario = Scenario.model_validate(plain)
     except ValidationError as exc:
-        problems = [_describe(error, root) for error in exc.errors()]
+        problems = [describe_error(error) for error in exc.errors()]
     else:
         problems = _cross_field_errors(scenario)
         if not problems:

@@ -31,12 +31,12 @@ of :mod:`walker_sim.scenario` is reused).
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Annotated, Any, Literal, NoReturn
 
-from pydantic import BaseModel, Field, ValidationError, field_validator
+from pydantic import Field, ValidationError, field_validator
 from ruamel.yaml.comments import CommentedMap
 from ruamel.yaml.error import MarkedYAMLError, YAMLError
 
@@ -52,15 +52,13 @@ from walker_sim.scenario import (
     StrictModel,
     Vector2,
     Vector3,
-    _as_model,
-    _element_type,
     _format_loc,
     _PlainError,
     _position,
     _to_plain,
     _yaml,
+    describe_error,
     load_scenario,
-    nearest_key_hint,
 )
 
 
@@ -221,42 +219,8 @@ class LoadedSweep:
         return (ControllerChoice(name=BASE_CONTROLLER, sagittal=c.sagittal, lateral=c.lateral),)
 
 
-def _model_at(path: Sequence[str | int]) -> type[BaseModel] | None:
-    model: type[BaseModel] | None = SweepSpec
-    annotation: Any = None
-    for part in path:
-        if isinstance(part, int):
-            if annotation is None:
-                return None
-            annotation = _element_type(annotation)
-            model = _as_model(annotation)
-            continue
-        if model is None or part not in model.model_fields:
-            return None
-        annotation = model.model_fields[part].annotation
-        model = _as_model(annotation)
-    return model
-
-
 def _describe(error: Mapping[str, Any]) -> tuple[tuple[str | int, ...], str]:
-    loc = tuple(p for p in error["loc"] if isinstance(p, str | int))
-    kind = error["type"]
-    if kind == "extra_forbidden":
-        parent = _model_at(loc[:-1])
-        valid = sorted(parent.model_fields) if parent is not None else []
-        key = str(loc[-1])
-        return (
-            loc,
-            f"unknown key {key!r}{nearest_key_hint(key, valid)} (valid keys: {', '.join(valid)})",
-        )
-    if kind == "missing":
-        return loc, "required key is missing"
-    message = str(error["msg"])
-    if message.startswith("Value error, "):
-        message = message[len("Value error, ") :]
-    if "input" in error and not isinstance(error["input"], dict | list):
-        message += f" (got {error['input']!r})"
-    return loc, message
+    return describe_error(error, SweepSpec)
 
 
 def _raise(source: str, root: Any, problems: list[tuple[tuple[str | int, ...], str]]) -> NoReturn:

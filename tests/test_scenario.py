@@ -230,3 +230,89 @@ def test_fuzzed_documents_are_accepted_or_rejected_cleanly(text: str) -> None:
         parse_scenario(text, "fuzz.yaml")
     except ScenarioError as exc:
         assert str(exc).startswith("fuzz.yaml")
+
+
+def test_a_push_that_starts_after_the_run_ends_is_refused() -> None:
+    text = MINIMAL + "pushes:\n  - {force_n: [1, 0, 0], duration_s: 0.2, start: {time_s: 999}}\n"
+    assert _error(text) == (
+        "s.yaml:6:51: pushes[0].start.time_s: the push starts at 999.0 s, when the run is over: "
+        "it ends at 9.6 s (the last touchdown, initial_double_support_s + steps x step_period_s, "
+        "plus the longer of final_stand_s and the capture check's capture_time_s)"
+    )
+    walker = "name: w\nmodel: walker\ngait: {steps: 2, step_period_s: 1.0, final_stand_s: 1.0}\n"
+    walker += "expect: {fall: false}\n"
+    late = walker + "pushes:\n  - {force_n: [1, 0, 0], duration_s: 0.2, start: {time_s: 3.8}}\n"
+    rule = "(initial_double_support_s + steps x step_period_s + final_stand_s)"
+    assert f"it ends at 3.8 s {rule}" in _error(late)
+    parse_scenario(late.replace("3.8}", "3.79}"), "s.yaml")  # the last tick still pushes
+
+
+@pytest.mark.parametrize(
+    ("value", "message"),
+    [
+        ("gait: {steps: true}", "gait.steps: Input should be a valid integer (got True)"),
+        ("gait: {step_period_s: '0.9'}", "gait.step_period_s: Input should be a valid number"),
+        ("seed: 1.5", "seed: Input should be a valid integer (got 1.5)"),
+        (
+            "controller: {step_adjustment: {adapt_timing: 1}}",
+            "controller.step_adjustment.adapt_timing: Input should be a valid boolean (got 1)",
+        ),
+    ],
+)
+def test_values_of_the_wrong_type_are_not_coerced(value: str, message: str) -> None:
+    """Strict YAML: a bool is not a step count, a quoted number is not a number."""
+    assert message in _error(MINIMAL + value + "\n")
+
+
+def test_expect_yes_is_not_true() -> None:
+    text = MINIMAL.replace("  fall: false\n", "  fall: false\n  captured: yes\n")
+    assert "expect.captured: Input should be a valid boolean (got 'yes')" in _error(text)
+
+
+@pytest.mark.parametrize(
+    ("force", "message"),
+    [("[10, 0]", "expected 3 items, got 2: [10, 0]"), ("[10, 0, 0, 5]", "expected 3 items, got 4")],
+)
+def test_a_vector_of_the_wrong_length_says_how_many_items(force: str, message: str) -> None:
+    text = MINIMAL + f"pushes:\n  - {{force_n: {force}, duration_s: 0.2, start: {{time_s: 1}}}}\n"
+    assert _error(text) == f"s.yaml:6:6: pushes[0].force_n: {message}"
+
+
+def test_sections_and_push_keys_of_the_other_model_are_refused() -> None:
+    assert _error(MINIMAL + "walker: {ground: {kind: lawn}}\n") == (
+        "s.yaml:5:1: walker: the walker section applies to model: walker; this is model: lipm"
+    )
+    walker = MINIMAL.replace("model: lipm", "model: walker")
+    assert _error(walker + "lipm: {mass_kg: 3}\n") == (
+        "s.yaml:5:1: lipm: the lipm section applies to model: lipm; this is model: walker"
+    )
+    push = "pushes:\n  - {force_n: [1, 0, 0], duration_s: 0.2, start: {time_s: 1}, body: torso}\n"
+    assert _error(MINIMAL + push) == (
+        "s.yaml:6:63: pushes[0].body: a LIPM push acts on the point mass; body is for model: walker"
+    )
+
+
+def test_a_push_on_a_body_the_model_lacks_is_refused_at_load(tmp_path: Path) -> None:
+    """Checked against the robot file when the scenario is loaded, so a batch stops before its
+    first run (it used to be found only when that scenario's run began)."""
+    path = tmp_path / "typo.yaml"
+    path.write_text(
+        "model: walker\nexpect: {fall: false}\npushes:\n"
+        "  - {force_n: [1, 0, 0], duration_s: 0.2, start: {time_s: 1}, body: pelvsi}\n"
+    )
+    with pytest.raises(ScenarioError) as info:
+        load_scenario(path)
+    assert str(info.value).startswith(
+        f"{path}:4:63: pushes[0].body: no body 'pelvsi' in the model; did you mean 'pelvis'? "
+        "(bodies: pelvis, "
+    )
+
+
+def test_a_missing_or_broken_robot_file_is_refused_at_load(tmp_path: Path) -> None:
+    path = tmp_path / "s.yaml"
+    path.write_text("model: walker\nwalker: {mjcf: robot.xml}\nexpect: {fall: false}\n")
+    with pytest.raises(ScenarioError, match=r"s\.yaml:2:10: walker\.mjcf: no such robot model"):
+        load_scenario(path)
+    (tmp_path / "robot.xml").write_text("<mujoco><nonsense/></mujoco>")
+    with pytest.raises(ScenarioError, match=r"walker\.mjcf: cannot load the robot model .*XML"):
+        load_scenario(path)

@@ -11,13 +11,14 @@ Defaults live here, once. The gait and law defaults are those of the paper's LIP
 from __future__ import annotations
 
 import difflib
+import functools
 import math
 import types
 import typing
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Annotated, Any, Literal, Union
+from typing import Annotated, Any, Literal, NoReturn, Union
 
 from pydantic import (
     BaseModel,
@@ -44,7 +45,7 @@ Vector2 = tuple[FiniteFloat, FiniteFloat]
 class StrictModel(BaseModel):
     """Frozen, unknown keys forbidden, no silent type coercion from strings."""
 
-    model_config = ConfigDict(extra="forbid", frozen=True, strict=False, validate_default=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, strict=True, validate_default=True)
 
 
 class GaitConfig(StrictModel):
@@ -377,6 +378,25 @@ class Scenario(StrictModel):
     log: LogConfig = LogConfig()
 
 
+_RUN_END_RULE = {
+    "walker": "initial_double_support_s + steps x step_period_s + final_stand_s",
+    "lipm": "the last touchdown, initial_double_support_s + steps x step_period_s, plus the "
+    "longer of final_stand_s and the capture check's capture_time_s",
+}
+
+
+def _run_end_s(scenario: Scenario) -> float:
+    """When a run of the scenario ends, extra steps aside: the plan's end; the LIPM runs on to
+    its capture check, ``capture_time_s`` after the last touchdown, when that comes later."""
+    gait = scenario.gait
+    last_touchdown_s = gait.initial_double_support_s + gait.steps * gait.step_period_s
+    if scenario.model == "walker":
+        return last_touchdown_s + gait.final_stand_s
+    from walker_sim.lipm.simulator import LipmParams
+
+    return last_touchdown_s + max(gait.final_stand_s, LipmParams().capture_time_s)
+
+
 def _cross_field_errors(scenario: Scenario) -> list[tuple[tuple[str | int, ...], str]]:
     """Checks across sections, reported at the key that is wrong."""
     errors: list[tuple[tuple[str | int, ...], str]] = []
@@ -387,7 +407,31 @@ def _cross_field_errors(scenario: Scenario) -> list[tuple[tuple[str | int, ...],
                 f"step adjustment needs model: walker, not {scenario.model!r}",
             )
         )
+    other = "lipm" if scenario.model == "walker" else "walker"
+    if other in scenario.model_fields_set:
+        errors.append(
+            (
+                (other,),
+                f"the {other} section applies to model: {other}; this is model: {scenario.model}",
+            )
+        )
+    if scenario.model == "lipm":
+        errors.extend(
+            (("pushes", i, key), f"a LIPM push acts on the point mass; {key} is for model: walker")
+            for i, push in enumerate(scenario.pushes)
+            for key in ("body", "point_in_body_m")
+            if key in push.model_fields_set
+        )
+    end_s = _run_end_s(scenario)
     for i, push in enumerate(scenario.pushes):
+        if push.start.time_s is not None and push.start.time_s >= end_s:
+            errors.append(
+                (
+                    ("pushes", i, "start", "time_s"),
+                    f"the push starts at {push.start.time_s} s, when the run is over: it ends at "
+                    f"{end_s:g} s ({_RUN_END_RULE[scenario.model]})",
+                )
+            )
         if push.start.step is not None and push.start.step > scenario.gait.steps:
             errors.append(
                 (
@@ -406,6 +450,16 @@ class LoadedScenario:
     scenario: Scenario
     path: Path | None
     text: str
+
+    def mjcf_path(self) -> Path | None:
+        """The robot file of ``walker.mjcf``, relative to the scenario's folder; None: shipped."""
+        mjcf = self.scenario.walker.mjcf
+        if mjcf is None:
+            return None
+        path = Path(mjcf)
+        if not path.is_absolute() and self.path is not None:
+            path = self.path.parent / path
+        return path
 
 
 # ---------------------------------------------------------------------------------------------
@@ -428,7 +482,7 @@ def _to_plain(node: Any, path: tuple[str | int, ...]) -> Any:
             out[key] = _to_plain(value, (*path, key))
         return out
     if isinstance(node, Sequence) and not isinstance(node, str):
-        return [_to_plain(item, (*path, i)) for i, item in enumerate(node)]
+        return tuple(_to_plain(item, (*path, i)) for i, item in enumerate(node))
     if node is None or isinstance(node, bool):
         return node
     if isinstance(node, int):
@@ -438,6 +492,16 @@ def _to_plain(node: Any, path: tuple[str | int, ...]) -> Any:
     if isinstance(node, str):
         return str(node)
     raise _PlainError(path, f"unsupported YAML value {node!r} of type {type(node).__name__}")
+
+
+def validation_input(document: Any) -> Any:
+    """A scenario built as Python data, as the strict models take it: lists as tuples, the
+    form ``_to_plain`` gives a YAML file (a list is not a tuple in strict mode)."""
+    if isinstance(document, Mapping):
+        return {key: validation_input(value) for key, value in document.items()}
+    if isinstance(document, list | tuple):
+        return tuple(validation_input(item) for item in document)
+    return document
 
 
 class _PlainError(Exception):
@@ -531,6 +595,18 @@ def nearest_key_hint(key: str, valid: Sequence[str]) -> str:
     return f"; did you mean {close[0]!r}?" if close else ""
 
 
+def _fixed_tuple_length(loc: Sequence[str | int], root_model: type[BaseModel]) -> int | None:
+    """How many items the fixed-length tuple field at `loc` takes (None: not one)."""
+    parent = _model_at(loc[:-1], root_model)
+    if parent is None or not isinstance(loc[-1], str) or loc[-1] not in parent.model_fields:
+        return None
+    for candidate in _unwrap(parent.model_fields[loc[-1]].annotation):
+        args = typing.get_args(candidate)
+        if typing.get_origin(candidate) is tuple and args and Ellipsis not in args:
+            return len(args)
+    return None
+
+
 def describe_error(
     error: Mapping[str, Any], root_model: type[BaseModel] = Scenario
 ) -> tuple[tuple[str | int, ...], str]:
@@ -550,6 +626,14 @@ def describe_error(
         key = str(loc[-2])
         hint = nearest_key_hint(key, METRIC_NAMES)
         return loc[:-1], f"unknown metric {key!r}{hint} (valid: {', '.join(METRIC_NAMES)})"
+    if kind == "missing" and loc and isinstance(loc[-1], int) and isinstance(error["input"], tuple):
+        got = error["input"]
+        wanted = _fixed_tuple_length(loc[:-1], root_model)
+        count = f"{wanted} items" if wanted is not None else f"more than {len(got)} items"
+        return loc[:-1], f"expected {count}, got {len(got)}: {list(got)!r}"
+    if kind == "too_long" and error.get("ctx", {}).get("field_type") == "Tuple":
+        ctx = error["ctx"]
+        return loc, f"expected {ctx['max_length']} items, got {ctx['actual_length']}"
     if kind == "missing":
         return loc, "required key is missing"
     message = str(error["msg"])
@@ -558,7 +642,7 @@ def describe_error(
     if (
         "input" in error
         and kind not in ("model_type",)
-        and not isinstance(error["input"], dict | list)
+        and not isinstance(error["input"], dict | list | tuple)
     ):
         message += f" (got {error['input']!r})"
     return loc, message
@@ -601,6 +685,12 @@ def parse_scenario(text: str, source: str, default_name: str | None = None) -> S
         problems = _cross_field_errors(scenario)
         if not problems:
             return scenario
+    _raise_at(source, root, problems)
+
+
+def _raise_at(
+    source: str, root: Any, problems: list[tuple[tuple[str | int, ...], str]]
+) -> NoReturn:
     lines = []
     for loc, message in problems:
         pos = _position(root, loc)
@@ -610,7 +700,8 @@ def parse_scenario(text: str, source: str, default_name: str | None = None) -> S
 
 
 def load_scenario(path: Path) -> LoadedScenario:
-    """Read and validate one scenario file; the default name is the file's stem."""
+    """Read and validate one scenario file, its robot model's body names included; the default
+    name is the file's stem."""
     try:
         text = path.read_text(encoding="utf-8")
     except FileNotFoundError as exc:
@@ -618,7 +709,47 @@ def load_scenario(path: Path) -> LoadedScenario:
     except (OSError, UnicodeDecodeError) as exc:
         raise ScenarioError(f"{path}: cannot read scenario file: {exc}") from exc
     scenario = parse_scenario(text, str(path), default_name=_safe_stem(path))
-    return LoadedScenario(scenario=scenario, path=path, text=text)
+    loaded = LoadedScenario(scenario=scenario, path=path, text=text)
+    problems = _model_errors(loaded)
+    if problems:
+        _raise_at(str(path), _yaml().load(text), problems)
+    return loaded
+
+
+@functools.cache
+def _model_body_names(mjcf_path: Path | None) -> tuple[str, ...]:
+    """The bodies of a robot model (the shipped one for None), world body excepted."""
+    import mujoco
+
+    from walker_sim.robot.walker import default_mjcf_path
+
+    model = mujoco.MjModel.from_xml_path(str(mjcf_path or default_mjcf_path()))
+    return tuple(
+        mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, i) for i in range(1, model.nbody)
+    )
+
+
+def _model_errors(loaded: LoadedScenario) -> list[tuple[tuple[str | int, ...], str]]:
+    """A walker scenario's robot file, and the bodies its pushes name, checked before any run."""
+    scenario = loaded.scenario
+    if scenario.model != "walker":
+        return []
+    mjcf = loaded.mjcf_path()
+    if mjcf is not None and not mjcf.is_file():
+        return [(("walker", "mjcf"), f"no such robot model file: {mjcf}")]
+    try:
+        bodies = _model_body_names(mjcf)
+    except ValueError as exc:  # MuJoCo's compile errors
+        return [(("walker", "mjcf"), f"cannot load the robot model {mjcf}: {exc}")]
+    return [
+        (
+            ("pushes", i, "body"),
+            f"no body {push.body!r} in the model{nearest_key_hint(push.body, bodies)} "
+            f"(bodies: {', '.join(bodies)})",
+        )
+        for i, push in enumerate(scenario.pushes)
+        if push.body not in bodies
+    ]
 
 
 def _safe_stem(path: Path) -> str:

@@ -129,16 +129,6 @@ class StackBench:
         }
 
 
-def _mjcf_path(loaded: LoadedScenario) -> Path | None:
-    mjcf = loaded.scenario.walker.mjcf
-    if mjcf is None:
-        return None
-    path = Path(mjcf)
-    if not path.is_absolute() and loaded.path is not None:
-        path = loaded.path.parent / path
-    return path
-
-
 def _time_bare(scene: Scene, n_steps: int) -> float:
     model = scene.mj_model
     data = mujoco.MjData(model)
@@ -239,7 +229,7 @@ def bench_full_stack(
     if repeats < 1:
         raise InputError(f"repeats must be >= 1, got {repeats}")
     cfg = scenario.walker
-    mjcf = _mjcf_path(loaded)
+    mjcf = loaded.mjcf_path()
     robot = load_walker(mjcf)
     ground = ground_preset(cfg.ground.kind, cfg.ground.roughness_m, scenario.seed)
     scene = build_scene(ground, mjcf, cfg.physics_timestep_s)

@@ -17,7 +17,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from walker_sim.scenario import Scenario
+from walker_sim.scenario import Scenario, validation_input
 from walker_sim.sweep.spec import LoadedSweep, SweepSpecError
 
 
@@ -56,7 +56,7 @@ class SweepCase:
         return hashlib.sha256(self.text.encode("utf-8")).hexdigest()[:16]
 
     def scenario(self) -> Scenario:
-        return Scenario.model_validate(self.document)
+        return Scenario.model_validate(validation_input(self.document))
 
 
 def push_force_n(force_n: float, direction_deg: float) -> list[float]:
@@ -120,15 +120,15 @@ def expand_cases(sweep: LoadedSweep) -> list[SweepCase]:
             doc["controller"]["zmp_stiffness_per_s2"] = controller.zmp_stiffness_per_s2
         if model == "walker":
             doc.setdefault("walker", {}).setdefault("ground", {})["kind"] = ground
-        doc["pushes"] = [
-            {
-                "force_n": push_force_n(force, direction),
-                "duration_s": duration,
-                "start": {"step": step, "phase": phase},
-                "body": sweep.spec.push.body,
-                "point_in_body_m": list(sweep.spec.push.point_in_body_m),
-            }
-        ]
+        push: dict[str, Any] = {
+            "force_n": push_force_n(force, direction),
+            "duration_s": duration,
+            "start": {"step": step, "phase": phase},
+        }
+        if model == "walker":  # a LIPM push acts on the point mass
+            push["body"] = sweep.spec.push.body
+            push["point_in_body_m"] = list(sweep.spec.push.point_in_body_m)
+        doc["pushes"] = [push]
         # The outcome is the table's; the case expects only to stay up.
         doc["expect"] = {"fall": False}
         cases.append(

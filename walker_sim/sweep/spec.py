@@ -326,6 +326,11 @@ def load_sweep_spec(path: Path) -> LoadedSweep:
             )
         )
     if scenario.model != "walker":
+        problems.extend(
+            (("push", key), f"{key} applies to model: walker only, the base is model: lipm")
+            for key in ("body", "point_in_body_m")
+            if key in spec.push.model_fields_set
+        )
         for i, choice in enumerate(spec.grid.controller):
             if choice.step_adjustment is not None and choice.step_adjustment.enabled:
                 problems.append(

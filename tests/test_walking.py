@@ -13,6 +13,7 @@ from walker_sim.control.estimator import GroundTruth, KinematicEstimator, StateE
 from walker_sim.control.gravity_feedforward import GravityFeedforward
 from walker_sim.control.zmp_control import ZmpController
 from walker_sim.core.lipm import lipm_omega_per_s
+from walker_sim.errors import SimulationDiverged
 from walker_sim.robot import names
 from walker_sim.robot.walker import load_walker, q_pin_from_mj
 from walker_sim.runner import run_scenario
@@ -316,3 +317,32 @@ def test_the_ik_runs_every_tick_unless_given_a_period(ik_period_s: float | None)
             moved = q[start + every - 1] - q[start - 1]
             assert np.allclose(moved, every * hold[0], atol=1e-9)
         assert np.abs(steps).max() > 1e-4
+
+
+@pytest.mark.parametrize("field", ["qvel", "qacc"])
+def test_a_state_that_mujoco_resets_is_a_divergence_not_a_fall(field: str) -> None:
+    """MuJoCo answers a NaN in qvel (or in qacc) by resetting the state and stepping on; the run
+    must stop there as diverged (exit 3), not walk on from the keyframe pose or later report a
+    fall. Before the check the NaN run went on and ended as a fall."""
+    from walker_sim.control.scenario_run import prepare_walker_run
+
+    run = prepare_walker_run(
+        LoadedScenario(parse_scenario(_ONE_STEP, "s.yaml", "s"), None, _ONE_STEP)
+    )
+    step = mujoco.mj_step
+    calls = 0
+
+    def poisoning_step(model: mujoco.MjModel, data: mujoco.MjData) -> None:
+        nonlocal calls
+        calls += 1
+        if calls == 300:
+            if field == "qvel":
+                data.qvel[3] = np.nan
+            else:
+                data.qfrc_applied[7] = 1e12  # a huge force: a qacc over MuJoCo's 1e10 bound
+        step(model, data)
+
+    run.physics_step = poisoning_step
+    with pytest.raises(SimulationDiverged, match="MuJoCo reset the simulation"):
+        run.run(None)
+    assert run.ticks_run == 300

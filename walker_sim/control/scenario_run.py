@@ -7,7 +7,6 @@ import time
 from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import mujoco
 import numpy as np
@@ -55,14 +54,21 @@ REST_WINDOW_S = 0.5
 STANCE_TURN_REPORT_RAD = 0.05
 
 
-def _mjcf_path(loaded: LoadedScenario) -> Path | None:
-    mjcf = loaded.scenario.walker.mjcf
-    if mjcf is None:
-        return None
-    path = Path(mjcf)
-    if not path.is_absolute() and loaded.path is not None:
-        path = loaded.path.parent / path
-    return path
+_UNSTABLE_WARNINGS = (
+    (mujoco.mjtWarning.mjWARN_BADQPOS, "qpos"),
+    (mujoco.mjtWarning.mjWARN_BADQVEL, "qvel"),
+    (mujoco.mjtWarning.mjWARN_BADQACC, "qacc"),
+)
+
+
+def unstable_state_warning(data: mujoco.MjData) -> str:
+    """Which of MuJoCo's instability warnings (NaN, Inf or huge value) `data` has raised."""
+    found = [
+        f"bad {what} at DOF {data.warning[kind].lastinfo}"
+        for kind, what in _UNSTABLE_WARNINGS
+        if data.warning[kind].number > 0
+    ]
+    return ", ".join(found) if found else "no instability warning recorded"
 
 
 @dataclass
@@ -148,7 +154,7 @@ def prepare_walker_run(loaded: LoadedScenario, profile: bool = False) -> WalkerR
     """Model, scene, plan and controller for a scenario; raises InputError on bad names."""
     scenario = loaded.scenario
     cfg = scenario.walker
-    mjcf = _mjcf_path(loaded)
+    mjcf = loaded.mjcf_path()
     robot = load_walker(mjcf)
     ground = ground_preset(cfg.ground.kind, cfg.ground.roughness_m, scenario.seed)
     scene = build_scene(ground, mjcf, cfg.physics_timestep_s)
@@ -308,6 +314,8 @@ class WalkerRun:
         hold = substeps > 1
         ctrl_from, ctrl_to, ctrl_step = data.ctrl.copy(), data.ctrl.copy(), np.zeros_like(data.ctrl)
         physics_step = self.physics_step
+        time_origin_s = data.time
+        half_step_s = 0.5 * model.opt.timestep
         tick = 0
         while tick < self.n_ticks:
             t_s = tick * self.control_period_s
@@ -407,6 +415,12 @@ class WalkerRun:
                 raise SimulationDiverged(
                     f"{self.scenario.name}: non-finite state at t = {t_s:.3f} s"
                 )
+            # MuJoCo answers a bad qpos, qvel or qacc by resetting the state (time too) with a
+            # warning and stepping on: a clock behind this tick's start is that reset.
+            if data.time < time_origin_s + t_s + half_step_s:
+                reason = f"MuJoCo reset the simulation ({unstable_state_warning(data)})"
+                self._event(t_s, "diverged", reason, "error")
+                raise SimulationDiverged(f"{self.scenario.name}: {reason} at t = {t_s:.3f} s")
             fall = self.falls.check(data, t_s + self.control_period_s)
             if fall is not None:
                 self._event(fall.time_s, "fall", fall.reason, "error")

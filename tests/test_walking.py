@@ -320,11 +320,15 @@ def test_the_ik_runs_every_tick_unless_given_a_period(ik_period_s: float | None)
 
 
 @pytest.mark.parametrize("field", ["qvel", "qacc"])
-def test_a_state_that_mujoco_resets_is_a_divergence_not_a_fall(field: str) -> None:
+def test_a_state_that_mujoco_resets_is_a_divergence_not_a_fall(
+    field: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
     """MuJoCo answers a NaN in qvel (or in qacc) by resetting the state and stepping on; the run
     must stop there as diverged (exit 3), not walk on from the keyframe pose or later report a
     fall. Before the check the NaN run went on and ended as a fall."""
     from walker_sim.control.scenario_run import prepare_walker_run
+
+    monkeypatch.chdir(tmp_path)  # MuJoCo writes its warning to MUJOCO_LOG.TXT here
 
     run = prepare_walker_run(
         LoadedScenario(parse_scenario(_ONE_STEP, "s.yaml", "s"), None, _ONE_STEP)

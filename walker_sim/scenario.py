@@ -688,15 +688,23 @@ def parse_scenario(text: str, source: str, default_name: str | None = None) -> S
     _raise_at(source, root, problems)
 
 
-def _raise_at(
-    source: str, root: Any, problems: list[tuple[tuple[str | int, ...], str]]
-) -> NoReturn:
+def located_problems(
+    source: str, root: Any, problems: Sequence[tuple[tuple[str | int, ...], str]]
+) -> str:
+    """One ``file:line:col: key.path: message`` line per problem (positions from `root`, the
+    round-trip YAML tree)."""
     lines = []
     for loc, message in problems:
         pos = _position(root, loc)
         where = f"{source}:{pos[0]}:{pos[1]}" if pos else source
         lines.append(f"{where}: {_format_loc(loc)}: {message}")
-    raise ScenarioError("\n".join(lines))
+    return "\n".join(lines)
+
+
+def _raise_at(
+    source: str, root: Any, problems: list[tuple[tuple[str | int, ...], str]]
+) -> NoReturn:
+    raise ScenarioError(located_problems(source, root, problems))
 
 
 def load_scenario(path: Path) -> LoadedScenario:

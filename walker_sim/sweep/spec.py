@@ -52,13 +52,13 @@ from walker_sim.scenario import (
     StrictModel,
     Vector2,
     Vector3,
-    _format_loc,
     _PlainError,
     _position,
     _to_plain,
     _yaml,
     describe_error,
     load_scenario,
+    located_problems,
 )
 
 
@@ -224,12 +224,7 @@ def _describe(error: Mapping[str, Any]) -> tuple[tuple[str | int, ...], str]:
 
 
 def _raise(source: str, root: Any, problems: list[tuple[tuple[str | int, ...], str]]) -> NoReturn:
-    lines = []
-    for loc, message in problems:
-        pos = _position(root, loc)
-        where = f"{source}:{pos[0]}:{pos[1]}" if pos else source
-        lines.append(f"{where}: {_format_loc(loc)}: {message}")
-    raise SweepSpecError("\n".join(lines))
+    raise SweepSpecError(located_problems(source, root, problems))
 
 
 def _kind(node: Any) -> str:

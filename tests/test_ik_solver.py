@@ -14,7 +14,7 @@ from walker_sim.ik.frame_task import FrameTask
 from walker_sim.ik.limits import BoxLimit, ConfigurationLimit, LinearLimit, VelocityLimit
 from walker_sim.ik.orientation_task import OrientationTask
 from walker_sim.ik.posture_task import PostureTask
-from walker_sim.ik.solver import IKSolver
+from walker_sim.ik.solver import IKSolver, _PersistentOsqp
 from walker_sim.ik.walker_ik import make_walker_ik
 from walker_sim.ik.wbik import IntegrationMode, WholeBodyIK
 from walker_sim.robot import names
@@ -333,3 +333,32 @@ def test_assembled_qp_matches_the_stacked_formula(walker: WalkerModel) -> None:
         problem = solver.problem()
         np.testing.assert_allclose(problem.P, P, rtol=1e-12, atol=1e-9)
         np.testing.assert_allclose(problem.q, q, rtol=1e-12, atol=1e-6)
+
+
+def test_ctrl_c_that_osqp_caught_is_raised_again(walker: WalkerModel, q_ready: np.ndarray) -> None:
+    """OSQP handles SIGINT itself while it solves and returns the status OSQP_SIGINT; the walk
+    then went on as if Ctrl-C had not been pressed. The solver raises it again."""
+    import osqp
+
+    model = walker.pin_model
+    config = Configuration(model, q_ready)
+    solver = IKSolver(model, _walker_tasks(model, config), [VelocityLimit(model, 1.0)])
+    solver.solve(config, time_s=0.0)  # sets the persistent OSQP up
+    backend = solver._backend
+    assert isinstance(backend, _PersistentOsqp)
+    raw = backend._raw
+
+    class _InterruptedSolve:
+        """The extension object, except that its solve ends as if Ctrl-C came during it."""
+
+        info = type("Info", (), {"status_val": int(osqp.SolverStatus.OSQP_SIGINT)})()
+
+        def __getattr__(self, name: str) -> object:
+            return getattr(raw, name)
+
+        def solve(self) -> None:
+            raw.solve()
+
+    backend._raw = _InterruptedSolve()
+    with pytest.raises(KeyboardInterrupt):
+        solver.solve(config, time_s=0.001)

@@ -62,6 +62,7 @@ QPSOLVERS_OPTIONS: Mapping[str, Mapping[str, Any]] = {
 """Default keyword arguments per qpsolvers backend (tighter than their defaults where needed)."""
 
 _OSQP_SOLVED = int(osqp.SolverStatus.OSQP_SOLVED)
+_OSQP_SIGINT = int(osqp.SolverStatus.OSQP_SIGINT)
 
 # Infinite bounds are replaced by this for backends that dislike inf (quadprog, OSQP's own cap).
 _BIG = 1e20
@@ -152,6 +153,10 @@ class _PersistentOsqp:
         raw.solve()
         info = raw.info
         if info.status_val != _OSQP_SOLVED:
+            if info.status_val == _OSQP_SIGINT:
+                # OSQP catches Ctrl-C while it solves and only returns this status; without
+                # raising it again here the walk went on as if the key had not been pressed.
+                raise KeyboardInterrupt
             return None, _Status(False, str(info.status), info)
         return raw.solution.x, _Status(True, "solved", info)
 

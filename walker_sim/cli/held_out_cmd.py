@@ -20,6 +20,7 @@ from walker_sim.cli.case_runs import (
     resolve_workers,
     run_with_progress,
 )
+from walker_sim.cli.paths import out_folder
 from walker_sim.errors import InputError
 
 SUMMARY_FILE = "summary.md"
@@ -66,6 +67,7 @@ def register(app: typer.Typer) -> None:
         except InputError as exc:
             typer.echo(f"error: {exc}", err=True)
             raise typer.Exit(EXIT_INPUT) from None
+        out_folder(out)
         cases = held_out_cases(pushes, options)
         summary = run_with_progress(
             "held-out " + ",".join(str(s) for s in seed),

@@ -11,6 +11,7 @@ from typing import Annotated
 
 import typer
 
+from walker_sim.cli.paths import out_file
 from walker_sim.errors import InputError, WalkerSimError
 
 EXIT_INPUT, EXIT_INTERNAL = 2, 3
@@ -35,6 +36,8 @@ def register(app: typer.Typer) -> None:
         """Squat, shift onto the left foot, lift the right foot 5 cm and back, in MuJoCo."""
         from walker_sim.ik.demo import run_ik_demo, tracking_ok
 
+        if out is not None:
+            out_file(out)
         try:
             result = run_ik_demo(out, on_tick=lambda t, phase: typer.echo(f"t={t:5.1f} s {phase}"))
         except InputError as exc:
@@ -83,6 +86,8 @@ def register(app: typer.Typer) -> None:
         """Time one IK tick (kinematics, QP assembly, solve) per backend on the Walker."""
         from walker_sim.ik.bench import bench_as_dict, run_bench
 
+        if json_out is not None:
+            out_file(json_out)
         try:
             results = run_bench(solver or None, ticks)
         except InputError as exc:

@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING, Annotated  # noqa: E402
 
 import typer  # noqa: E402
 
+from walker_sim.cli.paths import out_file  # noqa: E402
 from walker_sim.errors import InputError, WalkerSimError  # noqa: E402
 from walker_sim.robot import names  # noqa: E402
 
@@ -121,6 +122,7 @@ def register(app: typer.Typer) -> None:
         from walker_sim.robot.render import render_keyframe, save_png
         from walker_sim.sim.ground import ground_preset
 
+        out_file(out)
         try:
             image = render_keyframe(keyframe, mjcf, ground_preset(ground), width, height)
             save_png(image, out)

@@ -8,6 +8,7 @@ from typing import Annotated
 
 import typer
 
+from walker_sim.cli.paths import out_file, out_folder
 from walker_sim.errors import InputError, SimulationError
 
 
@@ -28,11 +29,9 @@ def register(app: typer.Typer) -> None:
         from walker_sim.paper.plots import write_plots
         from walker_sim.paper.report import build_report
 
-        try:
-            out.mkdir(parents=True, exist_ok=True)
-        except OSError as exc:
-            typer.echo(f"error: cannot create output directory {out}: {exc}", err=True)
-            raise typer.Exit(2) from exc
+        target = out_file(json_path) if json_path is not None else None
+        out_folder(out)
+        target = target if target is not None else out / "results.json"
         try:
             results, series = run_paper_experiment()
         except InputError as exc:
@@ -43,8 +42,6 @@ def register(app: typer.Typer) -> None:
             raise typer.Exit(3) from exc
         plots = write_plots(results, series, out)
         (out / "report.md").write_text(build_report(results, plots), encoding="utf-8")
-        target = json_path if json_path is not None else out / "results.json"
-        target.parent.mkdir(parents=True, exist_ok=True)
         target.write_text(json.dumps(results, indent=2) + "\n", encoding="utf-8")
         for c in results["claims"]:
             typer.echo(f"[{'reproduced' if c['reproduced'] else 'NOT reproduced'}] {c['claim']}")

@@ -11,6 +11,7 @@ from typing import Annotated
 
 import typer
 
+from walker_sim.cli.paths import out_file
 from walker_sim.errors import InputError, WalkerSimError
 
 EXIT_INPUT, EXIT_INTERNAL = 2, 3
@@ -60,6 +61,7 @@ def register(app: typer.Typer) -> None:
         from walker_sim.render.video import VideoSettings, render_log
 
         settings = VideoSettings(width=width, height=height, fps=fps)
+        out_file(mp4)
         try:
             with tempfile.TemporaryDirectory(prefix="walker_sim_render_") as tmp:
                 log = source

@@ -7,6 +7,8 @@ from typing import Annotated
 
 import typer
 
+from walker_sim.cli.paths import out_file
+
 DEFAULT_BASE = Path("scenarios/walker/nominal_ecpt_rigid.yaml")
 
 
@@ -27,5 +29,6 @@ def register(app: typer.Typer) -> None:
         from walker_sim.analysis.push_recovery import write_table
         from walker_sim.shipped import shipped_file
 
+        out_file(out)
         base = shipped_file(base) if base == DEFAULT_BASE else base
         typer.echo(write_table(base, out, workers=workers))

@@ -7,6 +7,8 @@ from typing import Annotated
 
 import typer
 
+from walker_sim.cli.paths import out_folder
+
 
 def register(app: typer.Typer) -> None:
     @app.command("robot-experiment")
@@ -18,6 +20,7 @@ def register(app: typer.Typer) -> None:
         """Walk the lawn with CPT and eCPT in y; plot Figs. 14-15; measure the ZMP variation."""
         from walker_sim.analysis.robot_experiment import markdown, run_robot_experiment
 
+        out_folder(out)
         results = run_robot_experiment(out)
         table = markdown(results)
         cpt, ecpt = results

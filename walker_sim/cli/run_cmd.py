@@ -16,6 +16,7 @@ import typer
 
 from walker_sim.errors import InputError, WalkerSimError
 from walker_sim.logs.reader import read_log
+from walker_sim.outputs import output_folder
 from walker_sim.runner import RunOutcome, Verdict, run_scenario
 from walker_sim.scenario import LoadedScenario, iter_scenario_files, json_schema, load_scenario
 from walker_sim.shipped import shipped_file
@@ -83,6 +84,8 @@ def _summary_line(outcome: RunOutcome, verdict: Verdict) -> str:
 def _execute(paths: list[Path], out: Path | None) -> int:
     try:
         loaded = _load_all(paths)
+        if out is not None:
+            output_folder(out)
     except InputError as exc:
         typer.echo(f"error: {exc}", err=True)
         return EXIT_INPUT

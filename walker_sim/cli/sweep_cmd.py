@@ -20,6 +20,7 @@ from walker_sim.cli.case_runs import (
     resolve_workers,
     run_with_progress,
 )
+from walker_sim.cli.paths import out_folder
 from walker_sim.errors import InputError
 
 
@@ -42,6 +43,7 @@ def register(app: typer.Typer) -> None:
         except InputError as exc:
             typer.echo(f"error: {exc}", err=True)
             raise typer.Exit(EXIT_INPUT) from None
+        out_folder(out)
         if loaded.base.scenario.model == "lipm" and not logs and (dask is not None or workers > 1):
             typer.echo(
                 "note: LIPM cases run vectorised in this process; --workers/--dask are not used",

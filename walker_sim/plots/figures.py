@@ -25,6 +25,7 @@ from matplotlib.patches import Polygon
 
 from walker_sim.errors import InputError, LogFileError
 from walker_sim.logs.reader import Series, read_log, read_series
+from walker_sim.outputs import output_folder
 from walker_sim.plots import palette
 
 TOPICS = {"/com", "/cp", "/zmp", "/support"}
@@ -409,10 +410,7 @@ def write_figures(log_path: Path | str, out_dir: Path) -> list[Path]:
     """All figures for the log as PNG files in `out_dir`: ``<name>_x.png``, ``<name>_y.png``,
     ``<name>_top.png`` and, with pushes, ``<name>_push_zmp.png``."""
     run = load_run(log_path)
-    try:
-        out_dir.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise InputError(f"{out_dir}: cannot create the output folder: {exc.strerror}") from exc
+    output_folder(out_dir)
     stem = Path(log_path).stem
     figures = [(f"{stem}_{a}.png", axis_figure(run, a)) for a in AXES]
     figures.append((f"{stem}_top.png", top_view_figure(run)))

@@ -162,6 +162,19 @@ def test_recover_a_killed_run_into_a_log_the_doctor_passes(killed: Path, tmp_pat
     )
 
 
+def test_recover_into_a_folder_blames_the_output_path(killed: Path, tmp_path: Path) -> None:
+    folder = tmp_path / "chk"
+    folder.mkdir()
+    code, out, err = _cli("log", "recover", killed, "-o", folder)
+    assert (code, out) == (2, "")
+    assert err == f"error: {folder}: is a folder; give the name of the file to write\n"
+    blocker = tmp_path / "afile"
+    blocker.touch()
+    code, _, err = _cli("log", "recover", killed, "-o", blocker / "x.mcap")
+    assert code == 2
+    assert err.startswith(f"error: {blocker}: cannot create the output folder: ")
+
+
 @pytest.mark.parametrize(
     "command",
     [["info"], ["doctor"], ["recover", "-o", "x.mcap"], ["layout"]],

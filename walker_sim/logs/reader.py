@@ -22,6 +22,7 @@ from mcap.writer import CompressionType, Writer
 
 from walker_sim.errors import LogFileError
 from walker_sim.logs.recorder import EVENTS_TOPIC, METADATA_RUN, METADATA_VERDICT, NS_PER_S
+from walker_sim.outputs import output_file
 
 
 @dataclass
@@ -190,10 +191,10 @@ def recover_log(path: Path, out_path: Path) -> LogSummary:
     path, out_path = Path(path), Path(out_path)
     if path.resolve() == out_path.resolve():
         raise LogFileError(f"{out_path}: recover writes a new file; give another output path")
+    output_file(out_path)
     summary = read_log(path, decode_events=False)
     schemas: dict[int, mcap_records.Schema] = {}
     channels: dict[int, mcap_records.Channel] = {}
-    out_path.parent.mkdir(parents=True, exist_ok=True)
     with out_path.open("wb") as stream:
         writer = Writer(stream, compression=CompressionType.ZSTD)
         writer.start(profile="", library="walker_sim recover")

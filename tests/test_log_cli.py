@@ -108,6 +108,15 @@ def test_info_of_a_killed_run_says_truncated_and_what_it_holds(killed: Path) -> 
     ]
 
 
+@pytest.mark.parametrize("fixture", ["whole", "killed"])
+def test_inspect_is_log_info(request: pytest.FixtureRequest, fixture: str) -> None:
+    log: Path = request.getfixturevalue(fixture)
+    info = _cli("log", "info", log, "--events", "1")
+    assert info[0] == 0 and info[1].startswith(f"log: {log}\n")
+    assert _cli("inspect", log, "--events", "1") == info
+    assert ("TRUNCATED: the file ends before its footer" in info[1]) == (fixture == "killed")
+
+
 def test_doctor_passes_a_whole_log(whole: Path) -> None:
     code, out, _ = _cli("log", "doctor", whole)
     assert (code, out) == (

@@ -1,5 +1,7 @@
 """`walker-sim log info | doctor | recover | layout`: look into, check, mend and view run logs.
 
+`walker-sim inspect` is `log info` under its older, top-level name.
+
 Exit codes: 0 done (doctor: no problem found), 1 doctor found problems, 2 a file that is not a log
 (or cannot be read or written) or bad input.
 """
@@ -159,6 +161,8 @@ def register(app: typer.Typer) -> None:
         summary = _guarded(log, lambda: read_log(log))
         for line in info_lines(summary, None if all_events else events):
             typer.echo(line)
+
+    app.command("inspect", help=f"{info.__doc__} The same as `walker-sim log info`.")(info)
 
     @log_app.command("doctor")
     def doctor(log: Annotated[Path, typer.Argument(help="An MCAP log.")]) -> None:

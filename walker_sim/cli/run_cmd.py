@@ -1,4 +1,4 @@
-"""`walker-sim run`, `check`, `inspect` and `schema`.
+"""`walker-sim run`, `check` and `schema` (`inspect` is `log info`, in log_cmd).
 
 Exit codes: 0 every outcome matches its expectation, 1 one does not, 2 bad input, 3 an internal
 error or a diverged simulation.
@@ -15,7 +15,6 @@ from typing import Annotated
 import typer
 
 from walker_sim.errors import InputError, WalkerSimError
-from walker_sim.logs.reader import read_log
 from walker_sim.outputs import output_folder
 from walker_sim.runner import RunOutcome, Verdict, run_scenario
 from walker_sim.scenario import LoadedScenario, iter_scenario_files, json_schema, load_scenario
@@ -145,33 +144,6 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         """Run a whole scenario tree and pass or fail on the expectations (for CI)."""
         raise typer.Exit(_execute(paths, out))
-
-    @app.command()
-    def inspect(log: Annotated[Path, typer.Argument(help="An MCAP log.")]) -> None:
-        """Print a log's channels, message counts, duration and the run's verdict."""
-        try:
-            summary = read_log(log)
-        except InputError as exc:
-            typer.echo(f"error: {exc}", err=True)
-            raise typer.Exit(EXIT_INPUT) from None
-        typer.echo(f"log: {log}")
-        run_meta = summary.run
-        typer.echo(
-            f"scenario: {run_meta.get('scenario_name', '?')} (model {run_meta.get('model')})"
-        )
-        typer.echo(f"duration: {summary.duration_s:.3f} s, {summary.message_count} messages")
-        if summary.truncated:
-            typer.echo(f"TRUNCATED: {summary.truncation_reason}; readable up to the last flush")
-        typer.echo("channels:")
-        for channel in sorted(summary.channels.values(), key=lambda c: c.topic):
-            typer.echo(
-                f"  {channel.topic:<28} {channel.schema_name:<32} {channel.count:>8} messages"
-            )
-        verdict = summary.verdict
-        if verdict is None:
-            typer.echo("verdict: none (the run did not finish)")
-        else:
-            typer.echo("verdict: " + json.dumps(verdict, sort_keys=True))
 
     @app.command()
     def schema() -> None:

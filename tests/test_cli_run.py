@@ -129,3 +129,21 @@ def test_fuzzed_scenarios_through_the_cli(
         assert not out.exists() or not any(out.iterdir())
     else:
         assert (out / "fuzz.mcap").is_file()
+
+
+def test_clashing_scenario_names_name_their_files(tmp_path: Path) -> None:
+    (tmp_path / "a").mkdir()
+    (tmp_path / "b").mkdir()
+    first = _write(tmp_path / "a", "x.yaml", LIPM)
+    second = _write(tmp_path / "b", "x.yaml", LIPM)
+    named = _write(tmp_path, "y.yaml", "name: x\n" + LIPM)
+    other = _write(tmp_path, "z.yaml", LIPM)
+    out = tmp_path / "logs"
+    args = ["run", str(first), str(other), str(second), str(named), "--out", str(out)]
+    result = RUNNER.invoke(app, args)
+    assert result.exit_code == 2
+    assert result.stderr == (
+        "error: scenario names must be unique (their logs share a folder; the name is the file's "
+        f"unless it sets name:): 'x' in {first}, {second}, {named}\n"
+    )
+    assert not out.exists()

@@ -39,11 +39,23 @@ def _load_all(paths: list[Path]) -> list[LoadedScenario]:
             errors.append(str(exc))
     if errors:
         raise InputError("\n".join(errors))
-    names = [item.scenario.name for item in loaded]
-    dupes = sorted({n for n in names if names.count(n) > 1})
-    if dupes:
-        raise InputError(f"scenario names must be unique (their logs share a folder): {dupes}")
+    _check_unique_names(loaded)
     return loaded
+
+
+def _check_unique_names(loaded: list[LoadedScenario]) -> None:
+    """Two scenarios of one name would write one log file: InputError naming their files."""
+    files: dict[str, list[str]] = {}
+    for item in loaded:
+        files.setdefault(item.scenario.name, []).append(str(item.path))
+    clashes = [
+        f"{name!r} in {', '.join(paths)}" for name, paths in sorted(files.items()) if len(paths) > 1
+    ]
+    if clashes:
+        raise InputError(
+            "scenario names must be unique (their logs share a folder; the name is the file's "
+            "unless it sets name:): " + "; ".join(clashes)
+        )
 
 
 def _summary_line(outcome: RunOutcome, verdict: Verdict) -> str:

@@ -31,7 +31,10 @@ def register(app: typer.Typer) -> None:
     def held_out(
         seed: Annotated[
             list[int],
-            typer.Option(help="Seed of a set (repeat for several; the docs use 2026-2038)."),
+            typer.Option(
+                help="Seed of a set (repeat for several; docs/step_adjustment.md uses 2026-2027 "
+                "and 2031-2040)."
+            ),
         ],
         out: Annotated[Path, typer.Option(help="Output folder (results.csv, cases/, summary.md).")],
         count: Annotated[int, typer.Option(min=1, help="Pushes per seed.")] = 40,

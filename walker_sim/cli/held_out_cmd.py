@@ -49,9 +49,12 @@ def register(app: typer.Typer) -> None:
         workers: WorkersOption = None,
         dask: DaskOption = None,
     ) -> None:
-        """Run the held-out push sets of the given seeds with fixed footholds and with stepping
-        (two walks per push, resumable) and tabulate what stepping saves and loses
-        (walker_sim/analysis/held_out.py; about 4 minutes per 40 pushes on 2 cores)."""
+        """Run the held-out push sets of the given seeds with fixed footholds and with stepping.
+
+        Two walks per push, resumable; tabulates what stepping saves and loses.
+
+        walker_sim/analysis/held_out.py; about 4 minutes per 40 pushes on 2 cores.
+        """
         from walker_sim.analysis.held_out import (
             draw_pushes,
             held_out_cases,

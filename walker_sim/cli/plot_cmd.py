@@ -48,13 +48,13 @@ def register(app: typer.Typer) -> None:
             Path, typer.Argument(help="A full-body run's MCAP log, or a scenario file to run.")
         ],
         mp4: Annotated[Path, typer.Option("--mp4", help="The video file to write.")],
-        width: Annotated[int, typer.Option(help="Frame width [px], a multiple of 16.")] = 640,
-        height: Annotated[int, typer.Option(help="Frame height [px], a multiple of 16.")] = 480,
+        width: Annotated[int, typer.Option(help="Frame width \\[px], a multiple of 16.")] = 640,
+        height: Annotated[int, typer.Option(help="Frame height \\[px], a multiple of 16.")] = 480,
         fps: Annotated[float, typer.Option(help="Frames per second.")] = 30.0,
     ) -> None:
         """Render a run headless from its logged body poses (/tf), markers drawn, shadows off.
 
-        Needs the 'video' extra (pip install 'walker-sim[video]').
+        Needs the 'video' extra (pip install 'walker-sim\\[video]').
         """
         import tempfile
 

@@ -23,9 +23,12 @@ def register(app: typer.Typer) -> None:
         ),
         workers: Annotated[int, typer.Option(min=1, help="Parallel processes.")] = 2,
     ) -> None:
-        """The largest forward and lateral 0.2 s push per law and ground below which every
-        push on a 5 N grid (scanned up from 40 N) is survived, ankle only and with step
-        adjustment, beside the LIPM's figures (about 17 minutes on 2 cores)."""
+        """The largest forward and lateral 0.2 s push per law and ground, ankle only and stepping.
+
+        The largest: every push on a 5 N grid below it (scanned up from 40 N) is survived.
+
+        Beside the LIPM's figures for the same cases; about 17 minutes on 2 cores.
+        """
         from walker_sim.analysis.push_recovery import write_table
         from walker_sim.shipped import shipped_file
 

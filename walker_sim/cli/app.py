@@ -57,4 +57,7 @@ _register_all()
 
 
 def main() -> None:
-    app()
+    from walker_sim.cli.interrupts import sigterm_as_interrupt
+
+    with sigterm_as_interrupt():
+        app()

@@ -13,7 +13,9 @@ from typing import TYPE_CHECKING, Annotated
 
 import typer
 
+from walker_sim.cli.interrupts import interrupt_exit_code
 from walker_sim.errors import InputError
+from walker_sim.logs.recorder import interruption_reason
 
 if TYPE_CHECKING:  # the run machinery is imported when a command runs, not at CLI start
     from pathlib import Path
@@ -21,7 +23,7 @@ if TYPE_CHECKING:  # the run machinery is imported when a command runs, not at C
     from walker_sim.sweep.execute import Executor, ProgressCallback, SweepSummary
     from walker_sim.sweep.results import Row
 
-EXIT_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED = 2, 3, 130
+EXIT_INPUT, EXIT_INTERNAL = 2, 3
 
 WorkersOption = Annotated[
     int | None,
@@ -93,19 +95,20 @@ def progress_bar(label: str) -> Iterator[Callable[[Row | None, int, int], None]]
 def run_with_progress(
     label: str, out: Path, run: Callable[[ProgressCallback], SweepSummary]
 ) -> SweepSummary:
-    """`run` under a progress bar; bad input exits 2, Ctrl-C exits 130 (rerun to resume)."""
-    with progress_bar(label) as progress:
-        try:
+    """`run` under a progress bar; bad input exits 2, Ctrl-C 130, SIGTERM 143 (rerun to resume)."""
+    try:
+        with progress_bar(label) as progress:  # closed before a message, which then comes last
             return run(progress)
-        except InputError as exc:
-            typer.echo(f"error: {exc}", err=True)
-            raise typer.Exit(EXIT_INPUT) from None
-        except KeyboardInterrupt:
-            typer.echo(
-                f"interrupted: finished cases are in {out / 'results.csv'}; rerun to resume",
-                err=True,
-            )
-            raise typer.Exit(EXIT_INTERRUPTED) from None
+    except InputError as exc:
+        typer.echo(f"error: {exc}", err=True)
+        raise typer.Exit(EXIT_INPUT) from None
+    except KeyboardInterrupt as exc:  # Ctrl-C, or SIGTERM (walker_sim.cli.interrupts)
+        typer.echo(
+            f"interrupted ({interruption_reason(exc)}): finished cases are in "
+            f"{out / 'results.csv'}; rerun to resume",
+            err=True,
+        )
+        raise typer.Exit(interrupt_exit_code(exc)) from None
 
 
 def exit_on_failures(summary: SweepSummary) -> None:

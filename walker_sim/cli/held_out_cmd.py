@@ -1,7 +1,8 @@
 """`walker-sim held-out`: seeded random pushes, fixed footholds against stepping.
 
 Exit codes as `walker-sim sweep`: 0 every case has a row, 2 bad input, 3 some cases failed with
-an internal error (rerun to retry them), 130 interrupted (rerun to resume).
+an internal error (rerun to retry them), 130 interrupted by Ctrl-C, 143 by SIGTERM (rerun to
+resume).
 """
 
 from __future__ import annotations

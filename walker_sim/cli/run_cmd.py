@@ -1,7 +1,8 @@
 """`walker-sim run`, `check` and `schema` (`inspect` is `log info`, in log_cmd).
 
 Exit codes: 0 every outcome matches its expectation, 1 one does not, 2 bad input, 3 an internal
-error or a diverged simulation.
+error or a diverged simulation, 130 Ctrl-C and 143 SIGTERM (the run's log is closed with the
+verdict ``interrupted``; later scenarios do not run).
 """
 
 from __future__ import annotations
@@ -14,7 +15,9 @@ from typing import Annotated
 
 import typer
 
+from walker_sim.cli.interrupts import interrupt_exit_code
 from walker_sim.errors import InputError, WalkerSimError
+from walker_sim.logs.recorder import interruption_reason
 from walker_sim.outputs import output_folder
 from walker_sim.runner import RunOutcome, Verdict, run_scenario
 from walker_sim.scenario import LoadedScenario, iter_scenario_files, json_schema, load_scenario
@@ -92,6 +95,12 @@ def _summary_line(outcome: RunOutcome, verdict: Verdict) -> str:
     return " | ".join(parts)
 
 
+def _say_interrupted(name: str, log_path: Path | None, exc: KeyboardInterrupt) -> None:
+    """One line: which run was cut short and where its log (closed, with a verdict) is."""
+    where = f"; its partial log is {log_path}" if log_path is not None and log_path.exists() else ""
+    typer.echo(f"interrupted ({interruption_reason(exc)}): {name} did not finish{where}", err=True)
+
+
 def _execute(paths: list[Path], out: Path | None) -> int:
     try:
         loaded = _load_all(paths)
@@ -106,6 +115,9 @@ def _execute(paths: list[Path], out: Path | None) -> int:
         log_path = out / f"{item.scenario.name}.mcap" if out is not None else None
         try:
             outcome, verdict = run_scenario(item, log_path)
+        except KeyboardInterrupt as exc:  # Ctrl-C, or SIGTERM (walker_sim.cli.interrupts)
+            _say_interrupted(item.scenario.name, log_path, exc)
+            return interrupt_exit_code(exc)
         except InputError as exc:
             typer.echo(f"error: {item.scenario.name}: {exc}", err=True)
             return EXIT_INPUT

@@ -1,7 +1,7 @@
 """`walker-sim sweep`: push-recovery maps over a grid of pushes (walker_sim.sweep).
 
 Exit codes: 0 every case has a row, 2 bad input, 3 some cases failed with an internal error
-(rerun to retry them), 130 interrupted (rerun to resume).
+(rerun to retry them), 130 interrupted by Ctrl-C, 143 by SIGTERM (rerun to resume).
 """
 
 from __future__ import annotations

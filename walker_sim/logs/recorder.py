@@ -4,8 +4,9 @@ Timestamps are simulation time in integer nanoseconds. JSON channels carry a JSO
 Foxglove's plot panel offers their fields; field names carry units (``com_x_m``). The recorder
 flushes at least once per simulated second and on every event, so a process killed with SIGKILL
 leaves a file from which everything up to the last flush can be recovered
-(``walker-sim log recover``). On a normal exit, an exception or Ctrl-C it finishes the file with a
-``verdict`` metadata record; a log without one was cut short.
+(``walker-sim log recover``). On a normal exit, an exception or Ctrl-C (or SIGTERM, which the CLI
+raises as a KeyboardInterrupt) it finishes the file with a ``verdict`` metadata record; a log
+without one was cut short.
 """
 
 from __future__ import annotations
@@ -99,6 +100,12 @@ def _json_bytes(message: Mapping[str, Any], topic: str) -> bytes:
     if b"null" in data:
         _raise_on_non_finite(message, topic)
     return data
+
+
+def interruption_reason(exc: KeyboardInterrupt) -> str:
+    """``Ctrl-C`` for Python's own KeyboardInterrupt, else its text (the CLI's SIGTERM one says
+    ``SIGTERM``)."""
+    return str(exc) or "Ctrl-C"
 
 
 class Recorder:
@@ -209,6 +216,6 @@ class Recorder:
         if exc is None:
             self.finish({"status": "incomplete", "reason": "recorder closed without a verdict"})
         elif isinstance(exc, KeyboardInterrupt):
-            self.finish({"status": "interrupted", "reason": "Ctrl-C"})
+            self.finish({"status": "interrupted", "reason": interruption_reason(exc)})
         else:
             self.finish({"status": "error", "reason": f"{type(exc).__name__}: {exc}"})

@@ -97,3 +97,11 @@ def test_an_output_file_under_a_file(args: list[str], tmp_path: Path) -> None:
     code, err = _invoke([a.format(tmp=tmp_path) for a in args] + [str(blocker / "x.out")])
     assert code == 2
     assert f"error: {blocker}: cannot create the output folder" in err
+
+
+def test_model_render_refuses_a_file_that_is_not_png(tmp_path: Path) -> None:
+    """It writes PNG data whatever the name says; x.jpg held a PNG."""
+    code, text = _invoke(["model", "render", "--out", str(tmp_path / "x.jpg")])
+    assert code == 2
+    assert "x.jpg: the picture is written as PNG; give a .png file" in text
+    assert not (tmp_path / "x.jpg").exists()

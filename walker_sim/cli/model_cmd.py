@@ -123,6 +123,8 @@ def register(app: typer.Typer) -> None:
         from walker_sim.sim.ground import ground_preset
 
         out_file(out)
+        if out.suffix.lower() != ".png":
+            raise _fail(EXIT_INPUT, f"{out}: the picture is written as PNG; give a .png file")
         try:
             image = render_keyframe(keyframe, mjcf, ground_preset(ground), width, height)
             save_png(image, out)

@@ -725,7 +725,7 @@ def load_scenario(path: Path) -> LoadedScenario:
 
 
 @functools.cache
-def _model_body_names(mjcf_path: Path | None) -> tuple[str, ...]:
+def model_body_names(mjcf_path: Path | None) -> tuple[str, ...]:
     """The bodies of a robot model (the shipped one for None), world body excepted."""
     import mujoco
 
@@ -746,7 +746,7 @@ def _model_errors(loaded: LoadedScenario) -> list[tuple[tuple[str | int, ...], s
     if mjcf is not None and not mjcf.is_file():
         return [(("walker", "mjcf"), f"no such robot model file: {mjcf}")]
     try:
-        bodies = _model_body_names(mjcf)
+        bodies = model_body_names(mjcf)
     except ValueError as exc:  # MuJoCo's compile errors
         return [(("walker", "mjcf"), f"cannot load the robot model {mjcf}: {exc}")]
     return [

@@ -84,7 +84,7 @@ def _summary_line(outcome: RunOutcome, verdict: Verdict) -> str:
         ("peak_zmp_adjustment_m", "peak ZMP adj {:.4f} m"),
         ("rms_zmp_adjustment_m", "RMS ZMP adj {:.4f} m"),
         ("zmp_saturated_time_s", "ZMP saturated {:.3f} s"),
-        ("min_zmp_margin_m", "min ZMP margin {:.4f} m"),
+        ("min_zmp_margin_m", "min desired-ZMP margin {:.4f} m"),
         ("max_touchdown_delay_s", "latest touchdown {:+.3f} s"),
     ]
     details = [fmt.format(m[key]) for key, fmt in shown if key in m]

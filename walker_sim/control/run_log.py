@@ -46,6 +46,11 @@ BATCH_SPAN_S = 0.5
 
 _SWING_FOOT = {-1: "none", 0: "left", 1: "right"}
 
+_SUPPORT_POLYGON = (
+    "the controller's support polygon: the soles of the supporting feet less the ZMP margin "
+    "(controller.zmp_margin_m), where the desired ZMP is kept; not the soles themselves"
+)
+
 
 def register_channels(rec: Recorder) -> None:
     """The JSON channels of a walker run, with their JSON Schemas."""
@@ -98,8 +103,16 @@ def register_channels(rec: Recorder) -> None:
                 "segment": {"type": "integer"},
                 "double_support": {"type": "boolean"},
                 "swing_foot": {"type": "string"},
-                "polygon_x_m": {"type": "array", "items": {"type": "number"}},
-                "polygon_y_m": {"type": "array", "items": {"type": "number"}},
+                "polygon_x_m": {
+                    "type": "array",
+                    "items": {"type": "number"},
+                    "description": _SUPPORT_POLYGON,
+                },
+                "polygon_y_m": {
+                    "type": "array",
+                    "items": {"type": "number"},
+                    "description": _SUPPORT_POLYGON,
+                },
                 "left_force_z_n": {"type": "number"},
                 "right_force_z_n": {"type": "number"},
             },

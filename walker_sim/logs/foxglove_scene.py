@@ -223,7 +223,13 @@ class SceneLogger:
                     "measured (purple, smallest)",
                 )
             ],
-            "support_polygon": [fm.KeyValuePair(key="what", value="support polygon")],
+            "support_polygon": [
+                fm.KeyValuePair(
+                    key="what",
+                    value="support polygon of the controller (on the Walker the soles less its "
+                    "ZMP margin: where the desired ZMP may go)",
+                )
+            ],
             "footprints": [fm.KeyValuePair(key="what", value="foot soles")],
             "pushes": [
                 fm.KeyValuePair(

@@ -178,12 +178,25 @@ def _line(
     )
 
 
-def _support_band(ax: Axes, support: Series | None, axis: str) -> None:
+def support_label(model: str) -> str:
+    """What the logged /support polygon is: on the Walker the soles less the controller's ZMP
+    margin (where it lets the desired ZMP go), not the soles; on the LIPM the foot itself."""
+    return "support polygon (soles less ZMP margin)" if model == "walker" else "support polygon"
+
+
+def _support_band(ax: Axes, support: Series | None, axis: str, model: str) -> None:
     if support is None or f"polygon_{axis}_m" not in support.lists:
         return
     low, high = support_extent(support, axis)
     ax.fill_between(
-        support.t_s, low, high, step="post", color="0.93", lw=0, zorder=1, label="support polygon"
+        support.t_s,
+        low,
+        high,
+        step="post",
+        color="0.93",
+        lw=0,
+        zorder=1,
+        label=support_label(model),
     )
     for edge in (low, high):
         ax.step(support.t_s, edge, where="post", color=palette.SUPPORT_EDGE_PLOT_RGB, lw=0.9)
@@ -206,7 +219,7 @@ def axis_figure(run: RunLog, axis: str) -> Figure:
     ax = fig.add_subplot()
     _mark_steps(ax, run)
     _shade_pushes(ax, run)
-    _support_band(ax, s.get("/support"), axis)
+    _support_band(ax, s.get("/support"), axis, run.model)
     a = axis
     _zmp_lines(ax, zmp, a)
     _line(
@@ -270,7 +283,13 @@ def top_view_figure(run: RunLog) -> Figure:
                     edgecolor=palette.FOOTPRINT_PLOT_RGB,
                     lw=1.0,
                     zorder=1,
-                    label="footsteps (stance foot)" if i == 0 else None,
+                    label=(
+                        "stance support (sole less ZMP margin)"
+                        if run.model == "walker"
+                        else "footsteps (stance foot)"
+                    )
+                    if i == 0
+                    else None,
                 )
             )
         _stand_polygons(ax, support)
@@ -373,7 +392,7 @@ def push_zmp_figure(run: RunLog, margin_s: float = 1.0) -> Figure:
     axes: Sequence[Axes] = fig.subplots(2, 1, sharex=True)
     for ax, a in zip(axes, AXES, strict=True):
         _shade_pushes(ax, run)
-        _support_band(ax, support, a)
+        _support_band(ax, support, a, run.model)
         _zmp_lines(ax, zmp, a)
         _line(ax, zmp, f"ref_{a}_m", (0.3, 0.3, 0.3), "ZMP reference", dashed=True, width=0.9)
         _mark_fall(ax, run)

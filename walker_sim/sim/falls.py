@@ -74,7 +74,9 @@ class FallDetector:
             tilt = math.acos(float(np.clip(up_z, -1.0, 1.0)))
             return Fall(
                 time_s,
-                f"torso tilted {tilt:.3f} rad, beyond {self._criteria.torso_tilt_max_rad:.3f} rad",
+                # 4 decimals: the first tick over the limit is often within 1e-3 rad of it
+                f"torso tilted {tilt:.4f} rad, over the "
+                f"{self._criteria.torso_tilt_max_rad:.3f} rad limit",
             )
         return None
 

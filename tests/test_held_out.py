@@ -147,7 +147,11 @@ def test_tally_counts_saves_losses_and_missing_rows() -> None:
     assert "| 1 | 3 | 2 (1) | 2 (1) | 1 | 1 |" in text
     assert "| 2 | 1 | 0 (0) | 0 (0) | 0 | 0 |" in text
     assert "| all | 4 | 2 (1) | 2 (1) | 1 | 1 |" in text
+    saved, lost = text.index("kept with stepping:"), text.index("lost with stepping:")
+    assert text.index("- 1_h00_cps_rigid: CPS, rigid") > saved  # the saves are listed too
+    assert text.index("- 1_h00_cps_rigid: CPS, rigid") < lost
     assert "- 1_h01_cps_rigid: CPS, rigid, (50, 0) N for 0.2 s from phase 0.5 of step 3" in text
+    assert text.index("- 1_h01_cps_rigid") > lost
     assert "- 1_h03_cps_rigid" in text
 
 

@@ -290,6 +290,9 @@ def summary_markdown(pushes: Sequence[HeldOutPush], rows: Sequence[Mapping[str, 
         )
     everything = tallies[-1]
     by_name = {p.name: p for p in pushes}
+    if everything.saved:
+        lines += ["", "Lost with fixed footholds, kept with stepping:", ""]
+        lines += [f"- {name}: {by_name[name].describe()}" for name in everything.saved]
     if everything.lost:
         lines += ["", "Kept by fixed footholds, lost with stepping:", ""]
         lines += [f"- {name}: {by_name[name].describe()}" for name in everything.lost]

@@ -350,3 +350,30 @@ def test_a_state_that_mujoco_resets_is_a_divergence_not_a_fall(
     with pytest.raises(SimulationDiverged, match="MuJoCo reset the simulation"):
         run.run(None)
     assert run.ticks_run == 300
+
+
+def test_a_lift_off_that_chatters_is_one_event_and_the_delays_see_the_raw_contact() -> None:
+    """A lifting sole's force crossed 15 N several times within a few ms, which logged up to four
+    lift-offs per step. The events wait 10 ms below 15 N; the contact the touchdown delays use
+    (and the old events followed) changes at once."""
+    from walker_sim.control.scenario_run import LIFTOFF_CONFIRM_S, prepare_walker_run
+
+    run = prepare_walker_run(
+        LoadedScenario(parse_scenario(_ONE_STEP, "s.yaml", "s"), None, _ONE_STEP)
+    )
+    est = StateEstimate()
+    left = [200.0, 10.0, 20.0, 10.0, 30.0, 10.0] + [5.0] * 12 + [60.0, 10.0, 100.0]
+    raw_contact = []
+    for tick, force in enumerate(left):
+        est.foot_force_z_n[:] = (force, 300.0)
+        run._touchdowns(tick * 0.001, est)
+        raw_contact.append(run._last_contact[0])
+    events = [e.split(": ")[0].split(" s ")[1] for e in run.monitor.events if "left foot" in e]
+    # Raw: off at 10 N, on only above 50 N again (hysteresis), so the 20 and 30 N ticks are off.
+    assert raw_contact[:6] == [True, False, False, False, False, False]
+    assert raw_contact[18:] == [True, False, True]
+    # Events: one lift-off, confirmed 10 ms after the force first fell below 15 N (tick 1), then
+    # one touchdown at 60 N; the 10 N dip after it lasts one tick and is no event.
+    assert events == ["liftoff", "touchdown"]
+    liftoff_s = float(next(e for e in run.monitor.events if "liftoff" in e).split()[0])
+    assert liftoff_s == pytest.approx(0.001 + LIFTOFF_CONFIRM_S)

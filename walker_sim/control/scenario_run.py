@@ -52,6 +52,8 @@ REST_WINDOW_S = 0.5
 # event). Nominal steps turn it by less than 0.01 rad; a capture step taken with the CP beyond the
 # stance sole's corner turned it by up to 0.65 rad (docs/step_adjustment.md).
 STANCE_TURN_REPORT_RAD = 0.05
+# A loaded foot is lifted off once its ankle force has stayed below 15 N this long [s].
+LIFTOFF_CONFIRM_S = 0.01
 
 
 _UNSTABLE_WARNINGS = (
@@ -249,6 +251,8 @@ class WalkerRun:
         self.monitor_period_s = self.monitor_every * cfg.control_period_s
         self.use_truth = cfg.state_source == "ground_truth"
         self._last_contact = [True, True]
+        self._contact_logged = [True, True]  # the contact that the events last reported
+        self._below_since_s = [math.nan, math.nan]  # when each foot last fell below 15 N
         self.landings = TouchdownDelays()
         # The single support being watched for a turning stance sole: (segment, swing foot, extra
         # steps added), the stance sole's yaw when it began, and whether it was reported.
@@ -439,20 +443,34 @@ class WalkerRun:
         self.n_ticks = n_ticks
 
     def _touchdowns(self, t_s: float, est: StateEstimate) -> None:
+        """Contact per foot from the ankle force, with hysteresis: touchdown above 50 N, lift-off
+        below 15 N (``_last_contact``, what the touchdown delays use). The events also wait
+        LIFTOFF_CONFIRM_S before a lift-off: a lifting sole's force crosses 15 N several times
+        within a few ms, which logged up to four lift-offs per step. Events flush the log."""
         for foot in range(2):
-            # Hysteresis: touchdown above 50 N, lift-off below 15 N (events flush the log).
+            force = float(est.foot_force_z_n[foot])
             threshold = 15.0 if self._last_contact[foot] else 50.0
-            contact = bool(est.foot_force_z_n[foot] > threshold)
+            contact = force > threshold
             if contact != self._last_contact[foot]:
-                side = "left" if foot == 0 else "right"
-                self._event(
-                    t_s,
-                    "touchdown" if contact else "liftoff",
-                    f"{side} foot",
-                    foot=side,
-                    force_z_n=float(est.foot_force_z_n[foot]),
-                )
                 self._last_contact[foot] = contact
+                self._below_since_s[foot] = math.nan if contact else t_s
+                if contact and not self._contact_logged[foot]:
+                    self._contact_event(t_s, foot, "touchdown", force)
+            elif (
+                not contact
+                and self._contact_logged[foot]
+                and t_s - self._below_since_s[foot] >= LIFTOFF_CONFIRM_S - 1e-9
+            ):
+                self._contact_event(
+                    t_s, foot, "liftoff", force, below_15_n_since_s=self._below_since_s[foot]
+                )
+
+    def _contact_event(
+        self, t_s: float, foot: int, kind: str, force: float, **extra: float
+    ) -> None:
+        side = "left" if foot == 0 else "right"
+        self._event(t_s, kind, f"{side} foot", "info", foot=side, force_z_n=force, **extra)
+        self._contact_logged[foot] = kind == "touchdown"
 
     def _stance_turn(self, t_s: float) -> None:
         """Report (once per single support) a stance sole that turns about the vertical on the

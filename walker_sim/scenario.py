@@ -43,7 +43,8 @@ Vector2 = tuple[FiniteFloat, FiniteFloat]
 
 
 class StrictModel(BaseModel):
-    """Frozen, unknown keys forbidden, no silent type coercion from strings."""
+    """Frozen, unknown keys forbidden, strict types (no bool as a number, no "0.2" as a float,
+    no "yes" as true); sequences come as tuples (`_to_plain`, `validation_input`)."""
 
     model_config = ConfigDict(extra="forbid", frozen=True, strict=True, validate_default=True)
 

@@ -557,6 +557,20 @@ def test_changed_base_reruns_its_cases(tmp_path: Path) -> None:
     assert (second.ran, second.reused, second.stale_rows) == (2, 0, 2)
 
 
+def test_copied_or_renamed_spec_reuses_the_rows(tmp_path: Path) -> None:
+    """The spec's file name is in each case's description, not in the resume key."""
+    text = f"base: {LIPM_BASE}\ngrid:\n  force_n: [0, 100, 400]\n  step: [3]\n"
+    first = run_sweep(load_sweep_spec(_spec(tmp_path, text, "a.yaml")), tmp_path / "out")
+    assert first.ran == 3
+    renamed = load_sweep_spec(_spec(tmp_path, text, "my_copy.yaml"))
+    again = run_sweep(renamed, tmp_path / "out", heatmaps=False)
+    assert (again.ran, again.reused, again.stale_rows) == (0, 3, 0)
+    case = expand_cases(renamed)[0]
+    written = (tmp_path / "out" / "cases" / f"{case.case_id}.yaml").read_text()
+    assert "of my_copy.yaml" in written  # the case files are the current spec's
+    assert load_scenario(tmp_path / "out" / "cases" / f"{case.case_id}.yaml").scenario.pushes
+
+
 def test_case_row_columns_follow_the_outcome(lipm_sweep: tuple[Path, SweepSummary]) -> None:
     folder, _ = lipm_sweep
     sweep = load_sweep_spec(folder / "spec.yaml")
@@ -566,7 +580,7 @@ def test_case_row_columns_follow_the_outcome(lipm_sweep: tuple[Path, SweepSummar
     )
     row = case_row(case, outcome)
     assert row["case_id"] == case.case_id == outcome.name
-    assert row["scenario_sha256"] == case.text_sha256
+    assert row["scenario_sha256"] == case.resume_sha256
 
 
 @pytest.mark.parametrize("path", sorted((ROOT / "sweeps").glob("*.yaml")), ids=lambda p: p.name)

@@ -3,7 +3,10 @@
 A case's id is built from its grid values, so it stays the same when other axes grow or the grid
 is reordered; the id is also the case scenario's name and its file name (``cases/<id>.yaml``).
 The scenario text is emitted by a small deterministic YAML writer (the same case always gives
-the same bytes), and its SHA-256 keys resumed results: a changed base scenario reruns its cases.
+the same bytes). Resumed results are keyed by :attr:`SweepCase.resume_sha256`, the SHA-256 of
+that text without ``name`` and ``description`` (which do not change the simulation; the
+description names the spec file): a changed base scenario reruns its cases, a copied or renamed
+spec does not.
 """
 
 from __future__ import annotations
@@ -52,11 +55,22 @@ class SweepCase:
         return self.force_n * self.duration_s
 
     @property
-    def text_sha256(self) -> str:
-        return hashlib.sha256(self.text.encode("utf-8")).hexdigest()[:16]
+    def resume_sha256(self) -> str:
+        """What keys a resumed row: the hash of the case scenario without its name and
+        description, i.e. of what the simulation reads (the case id keys the name)."""
+        return hashlib.sha256(resume_text(self.document).encode("utf-8")).hexdigest()[:16]
 
     def scenario(self) -> Scenario:
         return Scenario.model_validate(validation_input(self.document))
+
+
+#: Scenario keys that label a case without changing its simulation.
+LABEL_KEYS = ("name", "description")
+
+
+def resume_text(document: Mapping[str, Any]) -> str:
+    """`document` as YAML without its :data:`LABEL_KEYS`: what the resume key hashes."""
+    return dump_yaml({k: v for k, v in document.items() if k not in LABEL_KEYS})
 
 
 def push_force_n(force_n: float, direction_deg: float) -> list[float]:

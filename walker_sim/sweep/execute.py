@@ -9,7 +9,8 @@ Layout of the output folder::
 
 While the sweep runs, ``results.csv`` grows by one flushed row per finished case; a rerun reuses
 rows whose case id and scenario hash match and runs the rest. The hash covers the case's scenario
-text, not walker_sim's code: after changing the controller, sweep into a fresh folder.
+text without its name and description (so a copied or renamed spec reuses the rows), not
+walker_sim's code nor the robot file's content: after changing either, sweep into a fresh folder.
 
 Full-body cases go to an :class:`Executor`; LIPM cases run in batches of the vectorised simulator
 in this process (with ``logs=True`` they run one by one through the executor instead, as only
@@ -277,7 +278,7 @@ def run_cases(
     done: dict[str, Row] = {}
     for row in old_rows:
         case = by_id.get(row["case_id"])
-        if case is not None and row["scenario_sha256"] == case.text_sha256:
+        if case is not None and row["scenario_sha256"] == case.resume_sha256:
             done[row["case_id"]] = row
     summary = SweepSummary(out_dir=out_dir, total=len(cases), reused=len(done))
     summary.stale_rows = len(old_rows) - len(done)

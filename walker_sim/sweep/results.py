@@ -1,8 +1,9 @@
 """The results table: one CSV row per case, appended as cases finish, sorted at the end.
 
 Every value is written as text by :func:`case_row`, in the process that ran the case, so the
-table is the same whichever executor produced it. Rows are keyed by case id and the SHA-256 of the
-case's scenario text; a row is reused on resume only if both match.
+table is the same whichever executor produced it. Rows are keyed by case id and
+:attr:`~walker_sim.sweep.cases.SweepCase.resume_sha256` (column ``scenario_sha256``: the case's
+scenario text without name and description); a row is reused on resume only if both match.
 """
 
 from __future__ import annotations
@@ -77,7 +78,7 @@ def case_row(case: SweepCase, outcome: RunOutcome) -> Row:
         "captured": _text(outcome.captured),
         "arrived": _text(outcome.arrived),
         "diverged": _text(outcome.diverged),
-        "scenario_sha256": case.text_sha256,
+        "scenario_sha256": case.resume_sha256,
     }
     for name in METRIC_NAMES:
         value = outcome.metrics.get(name)

@@ -554,7 +554,7 @@ def test_changed_base_reruns_its_cases(tmp_path: Path) -> None:
     assert first.ran == 2
     base.write_text(LIPM_BASE.read_text().replace("law: ecps}", "law: cps}", 1))
     second = run_sweep(load_sweep_spec(spec), tmp_path / "out", heatmaps=False)
-    assert (second.ran, second.reused, second.stale_rows) == (2, 0, 2)
+    assert (second.ran, second.reused, second.set_aside) == (2, 0, 2)
 
 
 def test_copied_or_renamed_spec_reuses_the_rows(tmp_path: Path) -> None:
@@ -564,11 +564,39 @@ def test_copied_or_renamed_spec_reuses_the_rows(tmp_path: Path) -> None:
     assert first.ran == 3
     renamed = load_sweep_spec(_spec(tmp_path, text, "my_copy.yaml"))
     again = run_sweep(renamed, tmp_path / "out", heatmaps=False)
-    assert (again.ran, again.reused, again.stale_rows) == (0, 3, 0)
+    assert (again.ran, again.reused, again.set_aside) == (0, 3, 0)
     case = expand_cases(renamed)[0]
     written = (tmp_path / "out" / "cases" / f"{case.case_id}.yaml").read_text()
     assert "of my_copy.yaml" in written  # the case files are the current spec's
     assert load_scenario(tmp_path / "out" / "cases" / f"{case.case_id}.yaml").scenario.pushes
+
+
+def test_narrowed_grid_keeps_its_other_rows_for_a_wider_one(tmp_path: Path) -> None:
+    wide = f"base: {LIPM_BASE}\ngrid:\n  force_n: [0, 100, 400]\n  step: [3]\n"
+    narrow = wide.replace("[0, 100, 400]", "[100]")
+    out = tmp_path / "out"
+    run_sweep(load_sweep_spec(_spec(tmp_path, wide)), out, heatmaps=False)
+    table = (out / RESULTS_FILE).read_text()
+    first = run_sweep(load_sweep_spec(_spec(tmp_path, narrow)), out, heatmaps=False)
+    assert (first.ran, first.reused, first.set_aside) == (0, 1, 2)
+    assert [r["force_n"] for r in read_rows(out / RESULTS_FILE)] == ["100.0"]
+    assert [r["force_n"] for r in read_rows(first.cache_path)] == ["0.0", "400.0"]
+    second = run_sweep(load_sweep_spec(_spec(tmp_path, wide)), out, heatmaps=False)
+    assert (second.ran, second.reused, second.set_aside) == (0, 3, 0)
+    assert (out / RESULTS_FILE).read_text() == table
+    assert read_rows(second.cache_path) == []
+
+
+def test_cli_says_where_the_rows_of_other_cases_are(tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    for forces in ("[0, 100]", "[100]"):
+        path = _spec(tmp_path, f"base: {LIPM_BASE}\ngrid:\n  force_n: {forces}\n  step: [3]\n")
+        result = CliRunner().invoke(app, ["sweep", str(path), "--out", str(out)])
+        assert result.exit_code == 0, result.output
+    assert (
+        f"1 cases: 0 run, 1 reused from {out / RESULTS_FILE}, 1 rows of other cases kept in "
+        f"{out / 'cached_rows.csv'}"
+    ) in result.output
 
 
 def test_case_row_columns_follow_the_outcome(lipm_sweep: tuple[Path, SweepSummary]) -> None:

@@ -58,7 +58,11 @@ def register(app: typer.Typer) -> None:
         typer.echo(
             f"{summary.total} cases: {summary.ran} run, {summary.reused} reused from "
             f"{summary.results_path}"
-            + (f", {summary.stale_rows} stale rows dropped" if summary.stale_rows else "")
+            + (
+                f", {summary.set_aside} rows of other cases kept in {summary.cache_path}"
+                if summary.set_aside
+                else ""
+            )
         )
         for path in summary.heatmaps:
             typer.echo(f"heat map: {path}")

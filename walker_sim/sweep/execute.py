@@ -3,6 +3,8 @@
 Layout of the output folder::
 
     results.csv        one row per case (see walker_sim.sweep.results), sorted by case id
+    cached_rows.csv    finished rows of cases not in the current grid (or of an earlier
+                       version of a case): reused when a later grid has them again
     cases/<id>.yaml    each case's scenario: `walker-sim run cases/<id>.yaml` reproduces its row
     logs/<id>.mcap     with logs=True
     heatmap_<controller>.png
@@ -31,6 +33,7 @@ from walker_sim.errors import InputError, SimulationDiverged, WalkerSimError
 from walker_sim.runner import RunOutcome
 from walker_sim.sweep.cases import SweepCase, expand_cases
 from walker_sim.sweep.results import (
+    CACHE_FILE,
     RESULTS_FILE,
     ResultsWriter,
     Row,
@@ -188,13 +191,18 @@ class SweepSummary:
     reused: int = 0
     ran: int = 0
     failures: list[tuple[str, str]] = field(default_factory=list)
-    stale_rows: int = 0
-    """Rows of the old table left out of the new one (other grid, or changed scenario text)."""
+    set_aside: int = 0
+    """Rows of the old table left out of the new one (other grid, or changed scenario text),
+    kept in :data:`~walker_sim.sweep.results.CACHE_FILE` for a later grid to reuse."""
     heatmaps: list[Path] = field(default_factory=list)
 
     @property
     def results_path(self) -> Path:
         return self.out_dir / RESULTS_FILE
+
+    @property
+    def cache_path(self) -> Path:
+        return self.out_dir / CACHE_FILE
 
 
 ProgressCallback = Callable[[Row | None, int, int], None]
@@ -273,15 +281,12 @@ def run_cases(
     case_dir = out_dir / "cases"
     _write_cases(cases, case_dir)
     results_path = out_dir / RESULTS_FILE
+    cache_path = out_dir / CACHE_FILE
     old_rows = read_rows(results_path)
-    by_id = {c.case_id: c for c in cases}
-    done: dict[str, Row] = {}
-    for row in old_rows:
-        case = by_id.get(row["case_id"])
-        if case is not None and row["scenario_sha256"] == case.resume_sha256:
-            done[row["case_id"]] = row
+    known = [*read_rows(cache_path), *old_rows]  # a row of the table wins over a cached one
+    done = _reusable(cases, known)
     summary = SweepSummary(out_dir=out_dir, total=len(cases), reused=len(done))
-    summary.stale_rows = len(old_rows) - len(done)
+    summary.set_aside = len({_row_key(r) for r in old_rows} - {_row_key(r) for r in done.values()})
     todo = [c for c in cases if c.case_id not in done]
     count = len(done)
     if progress is not None:
@@ -328,11 +333,30 @@ def run_cases(
                 close = getattr(results, "close", None)
                 if close is not None:
                     close()
-    write_table(results_path, [done[c.case_id] for c in cases if c.case_id in done])
+    table = [done[c.case_id] for c in cases if c.case_id in done]
+    cached = _set_aside(known, table)
+    if cached or cache_path.exists():
+        write_table(cache_path, cached)  # first: an interruption here loses no row
+    write_table(results_path, table)
     if heatmaps:
         from walker_sim.sweep.heatmap import write_heatmaps
 
-        summary.heatmaps = write_heatmaps(
-            [done[c.case_id] for c in cases if c.case_id in done], out_dir
-        )
+        summary.heatmaps = write_heatmaps(table, out_dir)
     return summary
+
+
+def _row_key(row: Row) -> tuple[str, str]:
+    return row["case_id"], row["scenario_sha256"]
+
+
+def _reusable(cases: Sequence[SweepCase], rows: Iterable[Row]) -> dict[str, Row]:
+    """case id → the last of `rows` whose id and resume key are those of one of `cases`."""
+    keys = {(c.case_id, c.resume_sha256) for c in cases}
+    return {row["case_id"]: row for row in rows if _row_key(row) in keys}
+
+
+def _set_aside(known: Iterable[Row], table: Iterable[Row]) -> list[Row]:
+    """The `known` rows (one per case id and resume key) that `table` does not hold, sorted."""
+    kept = {_row_key(r) for r in table}
+    rows = {_row_key(r): r for r in known if _row_key(r) not in kept}
+    return [rows[key] for key in sorted(rows)]

@@ -45,6 +45,8 @@ COLUMNS: tuple[str, ...] = (
     "scenario_sha256",
 )
 RESULTS_FILE = "results.csv"
+#: Rows of cases outside the current grid, in results.csv's columns, for a later grid to reuse.
+CACHE_FILE = "cached_rows.csv"
 
 Row = dict[str, str]
 

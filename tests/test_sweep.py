@@ -353,7 +353,7 @@ def test_lipm_gait_axis_batches_each_gait_and_matches_single_runs(tmp_path: Path
         outcome, _ = run_scenario(loaded, None)
         assert row["fell"] == str(outcome.fell).lower(), row["case_id"]
         if outcome.fell:
-            assert float(row["fall_time_s"]) == pytest.approx(outcome.fall_time_s, abs=1e-12)
+            assert float(row["fall_time_s"]) == pytest.approx(outcome.fall_time_s, abs=1e-9)
     # The gait changes the walk: the same pushes give other CP errors under the two gaits.
     errors = {
         g: [r["max_cp_error_m"] for r in v if r["force_n"] != "0.0"] for g, v in by_gait.items()
@@ -480,13 +480,13 @@ def test_lipm_batch_matches_single_runs(lipm_sweep: tuple[Path, SweepSummary]) -
         assert row["fell"] == str(outcome.fell).lower(), row["case_id"]
         assert row["captured"] == str(outcome.captured).lower(), row["case_id"]
         if outcome.fell:
-            assert float(row["fall_time_s"]) == pytest.approx(outcome.fall_time_s, abs=1e-12)
+            assert float(row["fall_time_s"]) == pytest.approx(outcome.fall_time_s, abs=1e-9)
         for name in BATCH_METRICS:
             if name not in outcome.metrics:
                 assert row[name] == "", (row["case_id"], name)
                 continue
             value = outcome.metrics[name]
-            assert float(row[name]) == pytest.approx(value, rel=1e-9, abs=1e-12), name
+            assert float(row[name]) == pytest.approx(value, rel=1e-9, abs=1e-9), name
 
 
 def test_lipm_zero_push_is_the_nominal_walk(lipm_sweep: tuple[Path, SweepSummary]) -> None:
@@ -609,6 +609,21 @@ def test_case_row_columns_follow_the_outcome(lipm_sweep: tuple[Path, SweepSummar
     row = case_row(case, outcome)
     assert row["case_id"] == case.case_id == outcome.name
     assert row["scenario_sha256"] == case.resume_sha256
+
+
+def test_times_are_written_without_float_noise(lipm_sweep: tuple[Path, SweepSummary]) -> None:
+    from walker_sim.runner import RunOutcome
+
+    folder, _ = lipm_sweep
+    case = expand_cases(load_sweep_spec(folder / "spec.yaml"))[0]
+    metrics = {"zmp_saturated_time_s": 0.30000000000000004, "max_cp_error_m": 0.1 + 0.2}
+    outcome = RunOutcome(
+        name=case.case_id, model="lipm", fell=True, fall_time_s=5.9590000000000005, metrics=metrics
+    )
+    row = case_row(case, outcome)
+    assert (row["fall_time_s"], row["zmp_saturated_time_s"]) == ("5.959", "0.3")
+    assert row["max_cp_error_m"] == "0.30000000000000004"  # not a time: every digit kept
+    assert case_row(case, RunOutcome(name="x", model="lipm", fell=False))["fall_time_s"] == ""
 
 
 @pytest.mark.parametrize("path", sorted((ROOT / "sweeps").glob("*.yaml")), ids=lambda p: p.name)

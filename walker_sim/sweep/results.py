@@ -61,6 +61,21 @@ def _text(value: object) -> str:
     return str(value)
 
 
+#: Columns holding times [s]: sums of control periods, written rounded to the nanosecond so
+#: that float noise (``5.9590000000000005``) does not show.
+TIME_COLUMNS = (
+    "fall_time_s",
+    "zmp_saturated_time_s",
+    "max_touchdown_delay_s",
+    "mean_touchdown_delay_s",
+)
+TIME_DIGITS = 9
+
+
+def _time_text(value: float | None) -> str:
+    return _text(None if value is None else round(float(value), TIME_DIGITS) + 0.0)
+
+
 def case_row(case: SweepCase, outcome: RunOutcome) -> Row:
     """The table row of `case` that ended in `outcome`."""
     row: Row = {
@@ -75,7 +90,7 @@ def case_row(case: SweepCase, outcome: RunOutcome) -> Row:
         "duration_s": _text(float(case.duration_s)),
         "impulse_n_s": _text(float(case.impulse_n_s)),
         "fell": _text(outcome.fell),
-        "fall_time_s": _text(None if outcome.fall_time_s is None else float(outcome.fall_time_s)),
+        "fall_time_s": _time_text(outcome.fall_time_s),
         "fall_reason": outcome.fall_reason,
         "captured": _text(outcome.captured),
         "arrived": _text(outcome.arrived),
@@ -84,7 +99,10 @@ def case_row(case: SweepCase, outcome: RunOutcome) -> Row:
     }
     for name in METRIC_NAMES:
         value = outcome.metrics.get(name)
-        row[name] = _text(None if value is None else float(value))
+        if name in TIME_COLUMNS:
+            row[name] = _time_text(value)
+        else:
+            row[name] = _text(None if value is None else float(value))
     return row
 
 

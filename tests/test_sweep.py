@@ -599,6 +599,22 @@ def test_cli_says_where_the_rows_of_other_cases_are(tmp_path: Path) -> None:
     ) in result.output
 
 
+def test_progress_counts_the_falls_of_reused_rows(tmp_path: Path) -> None:
+    spec = _spec(tmp_path, f"base: {LIPM_BASE}\ngrid:\n  force_n: [0, 100, 400]\n  step: [3]\n")
+    calls: list[tuple[int, int, int]] = []
+    run_sweep(
+        load_sweep_spec(spec), tmp_path / "out", heatmaps=False, progress=lambda *a: calls.append(a)
+    )
+    fell = sum(r["fell"] == "true" for r in read_rows(tmp_path / "out" / RESULTS_FILE))
+    assert 0 < fell < 3
+    assert calls[0] == (0, 0, 3) and calls[-1] == (3, fell, 3)
+    calls.clear()
+    run_sweep(
+        load_sweep_spec(spec), tmp_path / "out", heatmaps=False, progress=lambda *a: calls.append(a)
+    )
+    assert calls == [(3, fell, 3)]
+
+
 def test_case_row_columns_follow_the_outcome(lipm_sweep: tuple[Path, SweepSummary]) -> None:
     folder, _ = lipm_sweep
     sweep = load_sweep_spec(folder / "spec.yaml")

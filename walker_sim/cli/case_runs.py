@@ -21,7 +21,6 @@ if TYPE_CHECKING:  # the run machinery is imported when a command runs, not at C
     from pathlib import Path
 
     from walker_sim.sweep.execute import Executor, ProgressCallback, SweepSummary
-    from walker_sim.sweep.results import Row
 
 EXIT_INPUT, EXIT_INTERNAL = 2, 3
 
@@ -59,7 +58,7 @@ def make_executor(workers: int, dask: str | None) -> Executor:
 
 
 @contextmanager
-def progress_bar(label: str) -> Iterator[Callable[[Row | None, int, int], None]]:
+def progress_bar(label: str) -> Iterator[ProgressCallback]:
     """A rich progress bar on stderr (cases done of total, falls so far); yields its callback."""
     from rich.console import Console
     from rich.progress import (
@@ -71,7 +70,6 @@ def progress_bar(label: str) -> Iterator[Callable[[Row | None, int, int], None]]
         TimeRemainingColumn,
     )
 
-    fell = 0
     with Progress(
         TextColumn("[bold]{task.description}"),
         BarColumn(),
@@ -83,10 +81,7 @@ def progress_bar(label: str) -> Iterator[Callable[[Row | None, int, int], None]]
     ) as bar:
         task = bar.add_task(label, total=None, fell=0)
 
-        def progress(row: Row | None, done: int, total: int) -> None:
-            nonlocal fell
-            if row is not None and row["fell"] == "true":
-                fell += 1
+        def progress(done: int, fell: int, total: int) -> None:
             bar.update(task, completed=done, total=total, fell=fell)
 
         yield progress

@@ -205,8 +205,29 @@ class SweepSummary:
         return self.out_dir / CACHE_FILE
 
 
-ProgressCallback = Callable[[Row | None, int, int], None]
-"""Called as (row or None for a failed case, cases done, total) after every case."""
+ProgressCallback = Callable[[int, int, int], None]
+"""Called as (cases done, of them fell, total) at the start and after every case; the reused
+rows count as done (and as fell if they fell)."""
+
+
+@dataclass
+class _Progress:
+    """Cases done and fallen so far (reused rows included), reported to a callback."""
+
+    callback: ProgressCallback | None
+    total: int
+    done: int = 0
+    fell: int = 0
+
+    def add(self, row: Row | None) -> None:
+        """One more case done: `row`, or None for a case that failed without a row."""
+        self.done += 1
+        self.fell += row is not None and row["fell"] == "true"
+        self.report()
+
+    def report(self) -> None:
+        if self.callback is not None:
+            self.callback(self.done, self.fell, self.total)
 
 
 def _write_cases(cases: Iterable[SweepCase], folder: Path) -> None:
@@ -288,19 +309,16 @@ def run_cases(
     summary = SweepSummary(out_dir=out_dir, total=len(cases), reused=len(done))
     summary.set_aside = len({_row_key(r) for r in old_rows} - {_row_key(r) for r in done.values()})
     todo = [c for c in cases if c.case_id not in done]
-    count = len(done)
-    if progress is not None:
-        progress(None, count, len(cases))
+    tally = _Progress(progress, len(cases), len(done))
+    tally.fell = sum(row["fell"] == "true" for row in done.values())
+    tally.report()
     with ResultsWriter(results_path) as writer:
 
         def record(row: Row) -> None:
-            nonlocal count
             writer.append(row)
             done[row["case_id"]] = row
             summary.ran += 1
-            count += 1
-            if progress is not None:
-                progress(row, count, len(cases))
+            tally.add(row)
 
         if lipm_batches is not None:
             for rows in lipm_batches({c.case_id for c in todo}):
@@ -326,9 +344,7 @@ def run_cases(
                         where = case_dir / f"{result.case_id}.yaml"
                         raise InputError(f"case {result.case_id} ({where}): {result.error}")
                     summary.failures.append((result.case_id, result.error))
-                    count += 1
-                    if progress is not None:
-                        progress(None, count, len(cases))
+                    tally.add(None)
             finally:
                 close = getattr(results, "close", None)
                 if close is not None:

@@ -594,7 +594,7 @@ def test_cli_says_where_the_rows_of_other_cases_are(tmp_path: Path) -> None:
         result = CliRunner().invoke(app, ["sweep", str(path), "--out", str(out)])
         assert result.exit_code == 0, result.output
     assert (
-        f"1 cases: 0 run, 1 reused from {out / RESULTS_FILE}, 1 rows of other cases kept in "
+        f"1 cases: 0 run, 1 reused from {out / RESULTS_FILE}, 1 rows outside this grid kept in "
         f"{out / 'cached_rows.csv'}"
     ) in result.output
 

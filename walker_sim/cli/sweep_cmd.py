@@ -59,7 +59,7 @@ def register(app: typer.Typer) -> None:
             f"{summary.total} cases: {summary.ran} run, {summary.reused} reused from "
             f"{summary.results_path}"
             + (
-                f", {summary.set_aside} rows of other cases kept in {summary.cache_path}"
+                f", {summary.set_aside} rows outside this grid kept in {summary.cache_path}"
                 if summary.set_aside
                 else ""
             )

@@ -235,9 +235,11 @@ def test_cli_lipm_sweep(tmp_path: Path) -> None:
     result = CliRunner().invoke(app, ["sweep", str(path), "--out", str(out)])
     assert result.exit_code == 0, result.output
     assert f"2 cases: 2 run, 0 reused from {out / RESULTS_FILE}" in result.output
+    assert "note:" not in result.output  # no --workers/--dask given: nothing to say about them
     assert f"heat map: {out / 'heatmap_base.png'}" in result.output
-    result = CliRunner().invoke(app, ["sweep", str(path), "--out", str(out)])
+    result = CliRunner().invoke(app, ["sweep", str(path), "--out", str(out), "--workers", "2"])
     assert f"2 cases: 0 run, 2 reused from {out / RESULTS_FILE}" in result.output
+    assert "note: LIPM cases run vectorised in this process; --workers/--dask" in result.output
 
 
 # -- cases ----------------------------------------------------------------------------------------

@@ -37,6 +37,7 @@ def register(app: typer.Typer) -> None:
         from walker_sim.sweep.execute import run_sweep
         from walker_sim.sweep.spec import load_sweep_spec
 
+        asked_for_workers = workers is not None or dask is not None
         workers = resolve_workers(workers, dask)
         try:
             loaded = load_sweep_spec(spec)
@@ -44,7 +45,7 @@ def register(app: typer.Typer) -> None:
             typer.echo(f"error: {exc}", err=True)
             raise typer.Exit(EXIT_INPUT) from None
         out_folder(out)
-        if loaded.base.scenario.model == "lipm" and not logs and (dask is not None or workers > 1):
+        if loaded.base.scenario.model == "lipm" and not logs and asked_for_workers:
             typer.echo(
                 "note: LIPM cases run vectorised in this process; --workers/--dask are not used",
                 err=True,

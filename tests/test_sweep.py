@@ -242,6 +242,13 @@ def test_cli_lipm_sweep(tmp_path: Path) -> None:
     assert "note: LIPM cases run vectorised in this process; --workers/--dask" in result.output
 
 
+def test_cli_help_says_the_resume_ignores_code_and_model_changes() -> None:
+    result = CliRunner().invoke(app, ["sweep", "--help"], env={"COLUMNS": "200"})
+    text = " ".join(result.stdout.split())
+    assert "does not cover walker_sim's code or the robot model file's content" in text
+    assert "use a new --out folder or delete its results.csv and cached_rows.csv" in text
+
+
 # -- cases ----------------------------------------------------------------------------------------
 
 

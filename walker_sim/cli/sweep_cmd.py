@@ -23,9 +23,17 @@ from walker_sim.cli.case_runs import (
 from walker_sim.cli.paths import out_folder
 from walker_sim.errors import InputError
 
+#: The command's help: typer keeps a docstring's line breaks, so the long paragraph is built here.
+SWEEP_HELP = (
+    "Run every case of a push grid (resumable), write results.csv and heat maps.\n\n"
+    "A rerun reuses a case's row if its scenario is unchanged; the check does not cover "
+    "walker_sim's code or the robot model file's content: after changing either, use a new "
+    "--out folder or delete its results.csv and cached_rows.csv."
+)
+
 
 def register(app: typer.Typer) -> None:
-    @app.command()
+    @app.command(help=SWEEP_HELP)
     def sweep(
         spec: Annotated[Path, typer.Argument(help="Sweep spec (YAML), e.g. sweeps/*.yaml.")],
         out: Annotated[Path, typer.Option(help="Output folder (results.csv, cases/, PNGs).")],

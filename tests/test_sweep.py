@@ -125,6 +125,28 @@ def test_phase_out_of_range_points_at_the_value(tmp_path: Path) -> None:
     )
 
 
+@pytest.mark.parametrize(
+    ("axis", "message"),
+    [
+        ("phase: [1.5]", "4:11: grid.phase[0]: Input should be less than 1 (got 1.5)"),
+        ("duration_s: [0]", "4:16: grid.duration_s[0]: Input should be greater than 0 (got 0)"),
+        ("force_n: ['60']", "3:13: grid.force_n[0]: Input should be a valid number (got '60')"),
+    ],
+)
+def test_one_bad_item_of_an_axis_is_its_only_error(tmp_path: Path, axis: str, message: str) -> None:
+    text = "base: base.yaml\ngrid:\n  force_n: [10]\n  " + axis + "\n"
+    if axis.startswith("force_n"):
+        text = "base: base.yaml\ngrid:\n  " + axis + "\n"
+    assert _error(tmp_path, text) == "<tmp>/spec.yaml:" + message
+
+
+def test_an_empty_axis_is_still_an_error(tmp_path: Path) -> None:
+    assert _error(tmp_path, "base: base.yaml\ngrid:\n  force_n: []\n") == (
+        "<tmp>/spec.yaml:3:3: grid.force_n: Tuple should have at least 1 item after validation, "
+        "not 0"
+    )
+
+
 def test_missing_base_scenario(tmp_path: Path) -> None:
     assert _error(tmp_path, "base: missing.yaml\ngrid:\n  force_n: [10]\n") == (
         "<tmp>/spec.yaml:1:1: base: no such scenario file '<tmp>/missing.yaml'"

@@ -235,6 +235,15 @@ def _kind(node: Any) -> str:
     return f"a {type(node).__name__}"
 
 
+def _without_knock_on(errors: list[Any]) -> list[Any]:
+    """`errors` without a list's "too short" error when one of its items has an error: pydantic
+    counts only the items that validated, so one bad item of ``[1.5]`` also made it empty."""
+    item_lists = {
+        tuple(e["loc"][:-1]) for e in errors if e["loc"] and isinstance(e["loc"][-1], int)
+    }
+    return [e for e in errors if not (e["type"] == "too_short" and tuple(e["loc"]) in item_lists)]
+
+
 def parse_sweep_spec(text: str, source: str) -> tuple[SweepSpec, CommentedMap]:
     """Validate a spec document (without its base); `source` names it in errors."""
     try:
@@ -258,7 +267,7 @@ def parse_sweep_spec(text: str, source: str) -> tuple[SweepSpec, CommentedMap]:
     try:
         spec = SweepSpec.model_validate(plain)
     except ValidationError as exc:
-        _raise(source, root, [_describe(error) for error in exc.errors()])
+        _raise(source, root, [_describe(error) for error in _without_knock_on(exc.errors())])
     return spec, root
 
 

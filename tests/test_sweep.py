@@ -397,10 +397,28 @@ def test_lipm_gait_axis_batches_each_gait_and_matches_single_runs(tmp_path: Path
     assert sorted(k[0] for k in panels) == ["paper", "slow"]
 
 
+def test_push_body_typo_is_caught_at_load_with_its_position(tmp_path: Path) -> None:
+    text = "base: base.yaml\ngrid:\n  force_n: [20]\n  step: [1]\npush: {body: pelvsi}\n"
+    message = _error(tmp_path, text)
+    assert message.startswith(
+        "<tmp>/spec.yaml:5:8: push.body: no body 'pelvsi' in the model; did you mean 'pelvis'? "
+        "(bodies: pelvis, "
+    )
+    assert "\n" not in message
+
+
 def test_bad_push_body_stops_the_sweep_naming_the_case(tmp_path: Path) -> None:
+    """A case that fails as bad input at run time (here a body past the load check) stops the
+    sweep, naming its case file."""
+    import dataclasses
+
+    from walker_sim.sweep.spec import SweepPush
+
     (tmp_path / "base.yaml").write_text(SHORT_WALK)
-    spec = "base: base.yaml\ngrid:\n  force_n: [20]\n  step: [1]\npush: {body: no_such_body}\n"
+    spec = "base: base.yaml\ngrid:\n  force_n: [20]\n  step: [1]\n"
     sweep = load_sweep_spec(_spec(tmp_path, spec))
+    push = SweepPush(body="no_such_body")
+    sweep = dataclasses.replace(sweep, spec=sweep.spec.model_copy(update={"push": push}))
     with pytest.raises(InputError) as info:
         run_sweep(sweep, tmp_path / "out")
     case_file = tmp_path / "out" / "cases" / "base_rigid_s1_f20_d0_p0.5_t0.1.yaml"

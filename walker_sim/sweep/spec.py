@@ -59,6 +59,8 @@ from walker_sim.scenario import (
     describe_error,
     load_scenario,
     located_problems,
+    model_body_names,
+    nearest_key_hint,
 )
 
 
@@ -271,6 +273,18 @@ def parse_sweep_spec(text: str, source: str) -> tuple[SweepSpec, CommentedMap]:
     return spec, root
 
 
+def _push_body_problems(
+    push: SweepPush, base: LoadedScenario
+) -> list[tuple[tuple[str | int, ...], str]]:
+    """The push body checked against the base's robot model (the base validated it loads)."""
+    bodies = model_body_names(base.mjcf_path())
+    if push.body in bodies:
+        return []
+    hint = nearest_key_hint(push.body, bodies)
+    message = f"no body {push.body!r} in the model{hint} (bodies: {', '.join(bodies)})"
+    return [(("push", "body"), message)]
+
+
 def load_sweep_spec(path: Path) -> LoadedSweep:
     """Read and validate a spec and its base scenario, and check the grid against the base."""
     source = str(path)
@@ -322,6 +336,8 @@ def load_sweep_spec(path: Path) -> LoadedSweep:
                         f"step {step} does not exist; {what} has {steps} steps",
                     )
                 )
+    if scenario.model == "walker":
+        problems.extend(_push_body_problems(spec.push, base))
     if scenario.model != "walker" and spec.grid.ground:
         problems.append(
             (

@@ -407,6 +407,37 @@ def test_push_body_typo_is_caught_at_load_with_its_position(tmp_path: Path) -> N
     assert "\n" not in message
 
 
+def _row(force: float, direction: float, fell: bool) -> dict[str, str]:
+    return {
+        "controller": "c", "gait": "base", "ground": "", "step": "3", "duration_s": "0.1",
+        "phase": "0.5", "direction_deg": str(direction), "impulse_n_s": str(force / 10),
+        "fell": "true" if fell else "false",
+    }  # fmt: skip
+
+
+def test_heat_map_marks_cells_where_a_weaker_push_fell(tmp_path: Path) -> None:
+    from walker_sim.sweep.heatmap import (
+        COLORBAR_LABEL,
+        WEAKER_FELL_MARK,
+        heatmap_figure,
+        survived_impulse_map,
+        write_heatmaps,
+    )
+
+    # Forward: 100 N fell but 200 N stood (not monotone); left: 100 N stood, 200 N fell.
+    rows = [_row(100, 0, True), _row(200, 0, False), _row(100, 90, False), _row(200, 90, True)]
+    panel = survived_impulse_map(rows)["c"][("base", "", 3, 0.1)]
+    assert panel.impulse.tolist() == [[20.0, 10.0]]
+    assert panel.weaker_fell.tolist() == [[True, False]]
+    fig = heatmap_figure("c", survived_impulse_map(rows)["c"], vmax=20.0)
+    texts = [(t.get_text(), t.get_position()) for t in fig.axes[0].texts]
+    assert [pos for text, pos in texts if text == WEAKER_FELL_MARK] == [(0.45, 0.45)]
+    assert fig.axes[-1].get_ylabel() == COLORBAR_LABEL  # the colour bar
+    assert "a weaker push" in COLORBAR_LABEL
+    assert "a weaker push of that cell fell" in fig.get_suptitle()
+    assert write_heatmaps(rows, tmp_path) == [tmp_path / "heatmap_c.png"]
+
+
 def test_bad_push_body_stops_the_sweep_naming_the_case(tmp_path: Path) -> None:
     """A case that fails as bad input at run time (here a body past the load check) stops the
     sweep, naming its case file."""

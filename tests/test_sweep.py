@@ -3,7 +3,11 @@
 from __future__ import annotations
 
 import csv
+import os
 import re
+import signal
+import threading
+import time
 from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
 from typing import TypeVar
@@ -535,6 +539,36 @@ def test_dask_cluster_gives_the_same_table(walker_sweep: tuple[Path, SweepSummar
     ) as cluster:
         run_sweep(sweep, folder / "dask", DaskExecutor(cluster.scheduler_address), heatmaps=False)
     assert (folder / "dask" / RESULTS_FILE).read_text() == table
+
+
+def _slow_identity(x: int) -> int:
+    time.sleep(1.5)
+    return x
+
+
+@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM], ids=["sigint", "sigterm"])
+def test_an_interrupt_keeps_the_results_of_the_running_jobs(signum: int) -> None:
+    """A signal to this process alone: the running jobs finish and are yielded, the rest are
+    not started, then the interrupt goes on (Terminated for SIGTERM, as the CLI sets it up)."""
+    from walker_sim.cli.interrupts import Terminated, sigterm_as_interrupt
+
+    got: list[int] = []
+    signal_at = 0.0
+
+    def send() -> None:
+        nonlocal signal_at
+        signal_at = time.monotonic()
+        os.kill(os.getpid(), signum)
+
+    with sigterm_as_interrupt(), pytest.raises(KeyboardInterrupt) as info:
+        for x in ProcessExecutor(2).map_unordered(_slow_identity, [1, 2, 3, 4, 5, 6]):
+            got.append(x)
+            if len(got) == 1:  # jobs 1 and 2 done, 3 and 4 about to run
+                threading.Timer(0.5, send).start()
+    assert isinstance(info.value, Terminated) == (signum == signal.SIGTERM)
+    # Jobs 1 (and maybe 2) came before the signal, the two running at it after it.
+    assert sorted(got) in ([1, 2, 3], [1, 2, 3, 4])
+    assert time.monotonic() - signal_at < 1.5  # no later job was started
 
 
 # -- LIPM sweeps ----------------------------------------------------------------------------------

@@ -21,9 +21,10 @@ single runs log).
 
 from __future__ import annotations
 
+import itertools
 import multiprocessing
 import traceback
-from collections.abc import Callable, Iterable, Iterator, Sequence
+from collections.abc import Callable, Collection, Iterable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -123,28 +124,41 @@ class ProcessExecutor:
         self.start_method = start_method
 
     def map_unordered(self, fn: Callable[[J], R], jobs: Sequence[J]) -> Iterator[R]:
+        """On Ctrl-C or SIGTERM (a KeyboardInterrupt here), the jobs not started are cancelled,
+        the running ones finish and their results are yielded, then the interrupt goes on."""
         context = multiprocessing.get_context(self.start_method)
         if self.start_method == "forkserver":
             # Takes effect when the fork server starts (the first pool of this process).
             context.set_forkserver_preload(list(FORKSERVER_PRELOAD))  # type: ignore[attr-defined]
         pool = ProcessPoolExecutor(max_workers=self.workers, mp_context=context)
+        # Submitted, not yet yielded. At most one job per worker: the pool would mark more
+        # jobs running (it queues one ahead), and an interrupt could then not cancel them.
+        unreported: set[Future[R]] = set()
         try:
-            # A bounded window of submitted jobs: an interrupt cancels little, memory stays flat.
-            pending: set[Future[R]] = set()
             queue = iter(jobs)
-            for job in queue:
-                pending.add(pool.submit(fn, job))
-                if len(pending) >= 2 * self.workers:
-                    break
-            while pending:
-                done, pending = wait(pending, return_when=FIRST_COMPLETED)
+            unreported.update(pool.submit(fn, job) for job in itertools.islice(queue, self.workers))
+            while unreported:
+                done, _ = wait(unreported, return_when=FIRST_COMPLETED)
                 for future in done:
+                    unreported.discard(future)
                     yield future.result()
-                    for job in queue:
-                        pending.add(pool.submit(fn, job))
-                        break
+                    unreported.update(pool.submit(fn, job) for job in itertools.islice(queue, 1))
+        except KeyboardInterrupt:
+            yield from _finish_running(pool, unreported)
+            raise
         finally:
             pool.shutdown(wait=True, cancel_futures=True)
+
+
+def _finish_running(pool: ProcessPoolExecutor, futures: Collection[Future[R]]) -> Iterator[R]:
+    """Cancel the `futures` not started, wait for the running ones, and yield the results of
+    those that succeeded (a worker hit by the same Ctrl-C, or killed, gives none)."""
+    for future in futures:
+        future.cancel()
+    pool.shutdown(wait=True)
+    for future in futures:
+        if not future.cancelled() and future.exception() is None:
+            yield future.result()
 
 
 class DaskExecutor:

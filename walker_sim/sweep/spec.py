@@ -21,7 +21,9 @@ combination of the axes is one case, the base scenario with one push (its own pu
         - {name: fast, step_period_s: 0.8, double_support_s: 0.24}
     push: {body: pelvis, point_in_body_m: [0, 0, 0]}
 
-Only ``force_n`` is required; a missing or empty axis takes its default (shown above). Controller
+Only ``force_n`` is required; a missing axis takes its default (shown above). ``step``,
+``ground``, ``controller`` and ``gait`` may also be empty (the base's value); an empty
+``force_n``, ``direction_deg``, ``phase`` or ``duration_s`` is an error. Controller
 and gait names are letters, digits and '-' ('_' separates the parts of case ids); a gait choice
 changes only the gait keys it gives, and the changed gait must validate as a scenario's would.
 A force of 0 is a walk without a push (an unpushed gait envelope). Unknown keys are errors;
@@ -126,7 +128,8 @@ class GaitChoice(StrictModel):
 
 
 class SweepGrid(StrictModel):
-    """The axes; a case is one value of each. An empty axis takes the base scenario's value."""
+    """The axes; a case is one value of each. An empty step, ground, controller or gait axis
+    takes the base scenario's value; the push axes must not be empty."""
 
     force_n: Annotated[tuple[NonNegativeFloat, ...], NonEmpty]
     """Push magnitudes [N] (horizontal)."""

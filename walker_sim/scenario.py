@@ -751,14 +751,16 @@ def _model_errors(loaded: LoadedScenario) -> list[tuple[tuple[str | int, ...], s
     except ValueError as exc:  # MuJoCo's compile errors
         return [(("walker", "mjcf"), f"cannot load the robot model {mjcf}: {exc}")]
     return [
-        (
-            ("pushes", i, "body"),
-            f"no body {push.body!r} in the model{nearest_key_hint(push.body, bodies)} "
-            f"(bodies: {', '.join(bodies)})",
-        )
+        (("pushes", i, "body"), unknown_body_message(push.body, bodies))
         for i, push in enumerate(scenario.pushes)
         if push.body not in bodies
     ]
+
+
+def unknown_body_message(body: str, bodies: Sequence[str]) -> str:
+    """The error for a push on `body`, which the model (of `bodies`) does not have."""
+    hint = nearest_key_hint(body, bodies)
+    return f"no body {body!r} in the model{hint} (bodies: {', '.join(bodies)})"
 
 
 def _safe_stem(path: Path) -> str:

@@ -33,7 +33,12 @@ from ruamel.yaml.error import YAMLError
 
 from walker_sim.core.capture_point import LAW_NAMES
 from walker_sim.errors import InputError
-from walker_sim.scenario import StepAdjustmentConfig, nearest_key_hint
+from walker_sim.scenario import (
+    StepAdjustmentConfig,
+    _format_loc,
+    describe_error,
+    nearest_key_hint,
+)
 from walker_sim.sweep.cases import SweepCase, dump_yaml, yaml_scalar
 
 #: Drawn by index: the order is part of every set's definition (not shared with other lists).
@@ -140,9 +145,8 @@ def parse_stepping_options(items: Sequence[str]) -> dict[str, Any]:
     try:
         StepAdjustmentConfig.model_validate({"enabled": True, **options})
     except pydantic.ValidationError as exc:
-        problems = "; ".join(
-            f"{'.'.join(str(part) for part in err['loc'])}: {err['msg']}" for err in exc.errors()
-        )
+        described = (describe_error(err, StepAdjustmentConfig) for err in exc.errors())
+        problems = "; ".join(f"{_format_loc(loc)}: {message}" for loc, message in described)
         raise InputError(
             f"--stepping {' '.join(items)}: controller.step_adjustment {problems}"
         ) from None

@@ -29,9 +29,9 @@ def register(app: typer.Typer) -> None:
         from walker_sim.paper.plots import write_plots
         from walker_sim.paper.report import build_report
 
-        target = out_file(json_path) if json_path is not None else None
+        # The JSON file first: a bad --json must not leave an empty --out folder behind.
+        target = out_file(json_path) if json_path is not None else out / "results.json"
         out_folder(out)
-        target = target if target is not None else out / "results.json"
         try:
             results, series = run_paper_experiment()
         except InputError as exc:

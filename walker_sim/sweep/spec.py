@@ -62,7 +62,7 @@ from walker_sim.scenario import (
     load_scenario,
     located_problems,
     model_body_names,
-    nearest_key_hint,
+    unknown_body_message,
 )
 
 
@@ -283,9 +283,7 @@ def _push_body_problems(
     bodies = model_body_names(base.mjcf_path())
     if push.body in bodies:
         return []
-    hint = nearest_key_hint(push.body, bodies)
-    message = f"no body {push.body!r} in the model{hint} (bodies: {', '.join(bodies)})"
-    return [(("push", "body"), message)]
+    return [(("push", "body"), unknown_body_message(push.body, bodies))]
 
 
 def load_sweep_spec(path: Path) -> LoadedSweep:

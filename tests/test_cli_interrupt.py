@@ -8,12 +8,15 @@ import subprocess
 import sys
 import time
 from pathlib import Path
+from typing import Any
 
 import pytest
+import typer
+import typer.main
 from typer.testing import CliRunner
 
 from walker_sim.cli.app import app
-from walker_sim.cli.interrupts import EXIT_SIGTERM, Terminated, sigterm_as_interrupt
+from walker_sim.cli.interrupts import EXIT_SIGINT, EXIT_SIGTERM, Terminated, sigterm_as_interrupt
 from walker_sim.logs.reader import read_log
 
 REPO = Path(__file__).resolve().parents[1]
@@ -97,3 +100,54 @@ def test_an_interrupted_sweep_exits_143_and_says_where_its_rows_are(
         f"interrupted (SIGTERM): finished cases are in {tmp_path / 'results.csv'}; rerun to "
         "resume\n"
     )
+
+
+def _leaf_commands(command: Any, path: str = "") -> list[tuple[str, Any]]:
+    """(name, command) of every leaf under typer's (own, vendored) click group `command`."""
+    if hasattr(command, "commands"):
+        return [
+            leaf
+            for name, sub in sorted(command.commands.items())
+            for leaf in _leaf_commands(sub, f"{path} {name}".strip())
+        ]
+    return [(path, command)]
+
+
+def test_every_command_ends_an_unhandled_interrupt_with_the_shell_code() -> None:
+    leaves = _leaf_commands(typer.main.get_command(app))
+    assert {"run", "plot", "model render", "ik demo", "push-table", "log info"} <= {
+        name for name, _ in leaves
+    }
+
+    def wrapped(callback: Any) -> bool:  # typer wraps ours once more
+        while callback is not None and not getattr(callback, "interruptible", False):
+            callback = getattr(callback, "__wrapped__", None)
+        return callback is not None
+
+    assert [name for name, command in leaves if not wrapped(command.callback)] == []
+
+
+def test_ctrl_c_in_plot_exits_130_not_aborted(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Click's own handling said "Aborted!" and exited 1."""
+
+    def interrupted(*args: object, **kwargs: object) -> None:
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr("walker_sim.plots.figures.write_figures", interrupted)
+    result = CliRunner().invoke(app, ["plot", str(tmp_path / "any.mcap")])
+    assert result.exit_code == EXIT_SIGINT
+    assert result.stderr == "interrupted (Ctrl-C): walker-sim plot did not finish\n"
+    assert "Aborted" not in result.output
+
+
+def test_sigterm_in_a_sub_command_names_it(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    def terminated(*args: object, **kwargs: object) -> None:
+        raise Terminated()
+
+    monkeypatch.setattr("walker_sim.robot.render.render_keyframe", terminated)
+    result = CliRunner().invoke(app, ["model", "render", "--out", str(tmp_path / "w.png")])
+    assert result.exit_code == EXIT_SIGTERM
+    assert result.stderr == "interrupted (SIGTERM): walker-sim model render did not finish\n"
+    assert not (tmp_path / "w.png").exists()

@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+import functools
 import importlib
 import os
+from collections.abc import Callable
+from typing import Any
 
 # Headless rendering: set before anything imports MuJoCo's GL bindings.
 os.environ.setdefault("MUJOCO_GL", "egl")
@@ -45,6 +48,43 @@ def _register_all() -> None:
         module.register(app)
 
 
+def _interruptible(command: str, callback: Callable[..., Any]) -> Callable[..., Any]:
+    """`callback`, with a Ctrl-C or SIGTERM that it does not handle itself ending the command
+    with one line and the shell's exit code (130 / 143), where click would say "Aborted!" and
+    exit 1. Commands that write logs or tables handle it first, to say what they kept."""
+
+    @functools.wraps(callback)
+    def wrapper(*args: Any, **kwargs: Any) -> Any:
+        try:
+            return callback(*args, **kwargs)
+        except KeyboardInterrupt as exc:  # Ctrl-C, or SIGTERM (walker_sim.cli.interrupts)
+            from walker_sim.cli.interrupts import interrupt_exit_code
+            from walker_sim.logs.recorder import interruption_reason
+
+            typer.echo(
+                f"interrupted ({interruption_reason(exc)}): walker-sim {command} did not finish",
+                err=True,
+            )
+            raise typer.Exit(interrupt_exit_code(exc)) from None
+
+    wrapper.interruptible = True  # type: ignore[attr-defined]
+    return wrapper
+
+
+def _wrap_commands(group: typer.Typer, prefix: str = "") -> None:
+    """Every command of `group` and of its sub-groups through :func:`_interruptible`."""
+    for info in group.registered_commands:
+        if info.callback is None:
+            continue
+        name = info.name or info.callback.__name__.replace("_", "-")
+        info.callback = _interruptible(f"{prefix}{name}", info.callback)
+    for sub in group.registered_groups:
+        if sub.typer_instance is None:
+            continue
+        sub_name = sub.name or sub.typer_instance.info.name
+        _wrap_commands(sub.typer_instance, f"{prefix}{sub_name} ")
+
+
 @app.command()
 def version() -> None:
     """Print the walker_sim version."""
@@ -54,6 +94,7 @@ def version() -> None:
 
 
 _register_all()
+_wrap_commands(app)
 
 
 def main() -> None:

@@ -147,6 +147,11 @@ def test_tally_counts_saves_losses_and_missing_rows() -> None:
     assert "| 1 | 3 | 2 (1) | 2 (1) | 1 | 1 |" in text
     assert "| 2 | 1 | 0 (0) | 0 (0) | 0 | 0 |" in text
     assert "| all | 4 | 2 (1) | 2 (1) | 1 | 1 |" in text
+    assert "| CPS | 3 | 2 (1) | 2 (1) | 1 | 1 |" in text  # by law and by ground, all seeds
+    assert "| eCPT | 1 | 0 (0) | 0 (0) | 0 | 0 |" in text
+    assert "| rigid | 3 | 2 (1) | 2 (1) | 1 | 1 |" in text
+    assert "| lawn | 1 | 0 (0) | 0 (0) | 0 | 0 |" in text
+    assert "| CPT |" not in text  # a law that was not drawn
     saved, lost = text.index("kept with stepping:"), text.index("lost with stepping:")
     assert text.index("- 1_h00_cps_rigid: CPS, rigid") > saved  # the saves are listed too
     assert text.index("- 1_h00_cps_rigid: CPS, rigid") < lost

@@ -276,8 +276,30 @@ def tally(
     )
 
 
+def _breakdown_table(pushes: Sequence[HeldOutPush], rows: Sequence[Mapping[str, str]]) -> list[str]:
+    """All seeds together, by law and by ground (the laws and grounds that were drawn)."""
+    lines = [
+        "| law or ground | pushes | fixed footholds: up (arrive) | stepping: up (arrive) "
+        "| saved | lost |",
+        "|---|---|---|---|---|---|",
+    ]
+    groups = [(LAW_NAMES[law], [p for p in pushes if p.law == law]) for law in LAWS]
+    groups += [(ground, [p for p in pushes if p.ground == ground]) for ground in GROUNDS]
+    for label, mine in groups:
+        if not mine:
+            continue
+        t = tally(mine, rows)
+        lines.append(
+            f"| {label} | {t.pushes - len(t.incomplete)} | "
+            f"{t.ankle_up} ({t.ankle_arrived}) | {t.stepping_up} ({t.stepping_arrived}) | "
+            f"{len(t.saved)} | {len(t.lost)} |"
+        )
+    return lines
+
+
 def summary_markdown(pushes: Sequence[HeldOutPush], rows: Sequence[Mapping[str, str]]) -> str:
-    """A table per seed and in all: walks that stay up (of them, arrive), saves and losses."""
+    """A table per seed and in all, and one by law and by ground: walks that stay up (of them,
+    arrive), saves and losses."""
     seeds = sorted({p.seed for p in pushes})
     tallies = [tally(pushes, rows, s) for s in seeds]
     if len(seeds) > 1:
@@ -292,6 +314,7 @@ def summary_markdown(pushes: Sequence[HeldOutPush], rows: Sequence[Mapping[str, 
             f"{t.ankle_up} ({t.ankle_arrived}) | {t.stepping_up} ({t.stepping_arrived}) | "
             f"{len(t.saved)} | {len(t.lost)} |"
         )
+    lines += ["", *_breakdown_table(pushes, rows)]
     everything = tallies[-1]
     by_name = {p.name: p for p in pushes}
     if everything.saved:

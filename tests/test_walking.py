@@ -11,7 +11,7 @@ import pytest
 
 from walker_sim.control.estimator import GroundTruth, KinematicEstimator, StateEstimate
 from walker_sim.control.gravity_feedforward import GravityFeedforward
-from walker_sim.control.zmp_control import ZmpController
+from walker_sim.control.zmp_control import ZmpController, saturation_target_xy_m
 from walker_sim.core.lipm import lipm_omega_per_s
 from walker_sim.errors import SimulationDiverged
 from walker_sim.robot import names
@@ -158,6 +158,48 @@ def test_eq9_without_stiffness_keeps_a_shift_where_the_error_left_it() -> None:
     for _ in range(3000):
         control.update(np.zeros(2), np.zeros(2), 46.0 * 9.81)
     np.testing.assert_array_equal(control.shift_xy_m, [0.08, -0.05])
+
+
+@pytest.mark.parametrize(
+    ("measured", "target"),
+    [
+        ((0.60, -0.09), (0.60, -0.09)),  # between the projection and the law's ZMP
+        ((0.75, -0.09), (0.70, -0.09)),  # beyond the law's ZMP: back to it
+        ((0.50, -0.09), (0.57, -0.09)),  # inside the projection: back to it, as without it
+        ((0.60, -0.12), (0.60, -0.10)),  # per axis (y projected from -0.08 to -0.10)
+        ((0.60, 0.0), (0.60, -0.08)),
+    ],
+)
+def test_saturation_target_takes_a_measured_zmp_between_projection_and_law_as_on_target(
+    measured: tuple[float, float], target: tuple[float, float]
+) -> None:
+    applied, wanted = np.array([0.57, -0.10]), np.array([0.70, -0.08])
+    out = np.zeros(2)
+    got = saturation_target_xy_m(np.array(measured), applied, wanted, out)
+    assert got is out
+    np.testing.assert_allclose(got, target, atol=1e-15)
+
+
+def test_saturation_target_is_the_applied_zmp_without_a_projection() -> None:
+    applied = np.array([0.31, -0.02])
+    for measured in ([0.5, 0.5], [0.0, -0.3], [0.31, -0.02]):
+        got = saturation_target_xy_m(np.array(measured), applied, applied.copy(), np.zeros(2))
+        np.testing.assert_array_equal(got, applied)
+
+
+def test_eq9_with_the_anti_windup_target_does_not_wind_up_on_a_toe() -> None:
+    """A foot rolling on its toe (measured ZMP at the edge, beyond the projected one): the point
+    target winds the shift up towards the fall, the interval target leaves it at zero."""
+    applied, wanted, measured = np.array([0.57, 0.0]), np.array([0.70, 0.0]), np.array([0.60, 0.0])
+    point, interval = (ZmpController(1.0, 46.0, 0.668, 1e-3, damping_per_s=8.0) for _ in range(2))
+    target = np.zeros(2)
+    for _ in range(3000):
+        point.update(measured, applied, 46.0 * 9.81)
+        interval.update(
+            measured, saturation_target_xy_m(measured, applied, wanted, target), 46.0 * 9.81
+        )
+    assert point.shift_xy_m[0] == pytest.approx(0.1)  # at its clamp, CoM reference forward
+    np.testing.assert_array_equal(interval.shift_xy_m, [0.0, 0.0])
 
 
 SHORT_WALK = """\

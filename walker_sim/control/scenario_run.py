@@ -209,6 +209,7 @@ class WalkerRun:
             zmp_margin_m=scenario.controller.zmp_margin_m,
             zmp_damping_per_s=scenario.controller.zmp_damping_per_s,
             zmp_stiffness_per_s2=scenario.controller.zmp_stiffness_per_s2,
+            zmp_saturation_anti_windup=scenario.controller.zmp_saturation_anti_windup,
             step_adjustment=step_adjustment_params(
                 scenario.controller.step_adjustment, scenario.controller.touchdown_replan_m
             ),

@@ -28,7 +28,7 @@ from walker_sim.control.step_adjustment import (
     StepAdjustmentParams,
     sole_corner_drop_m,
 )
-from walker_sim.control.zmp_control import ZmpController
+from walker_sim.control.zmp_control import ZmpController, saturation_target_xy_m
 from walker_sim.core.capture_point import (
     LawSpec,
     desired_zmp,
@@ -66,6 +66,9 @@ class WalkingParams:
     zmp_margin_m: float = 0.0  # the desired ZMP is projected this far inside each sole's edges
     zmp_damping_per_s: float = 8.0
     zmp_stiffness_per_s2: float = 0.0  # K of eq. (9)'s shift (0: a pure integral, the default)
+    # eq. (9) takes a measured ZMP between the applied (projected) ZMP and the law's own as
+    # on target, instead of driving it back to the projection (False: the paper's point target).
+    zmp_saturation_anti_windup: bool = False
     com_cost: float = 100.0
     foot_cost: float = 1000.0
     pelvis_cost: float = 10.0
@@ -149,6 +152,8 @@ class WalkingController:
         self.output = ControlOutput(np.zeros(2), np.zeros(2), np.zeros(2), np.zeros(3))
         self._com_target = np.zeros(3)
         self._com_velocity = np.zeros(3)
+        self._eq9_target = np.zeros(2)
+        self._eq9_wanted = np.zeros(2)
         self._foot_position = np.zeros(3)
         self._foot_velocity = np.zeros(6)
         self._foot_rotation = [np.eye(3), np.eye(3)]
@@ -270,7 +275,12 @@ class WalkingController:
 
         # Inner loop, eq. (9): the measured-to-desired ZMP error shifts the CoM reference.
         if est.zmp_valid:
-            shift = self.zmp_control.update(est.zmp_xy_m, out.zmp_applied_xy_m, est.total_force_z_n)
+            target = out.zmp_applied_xy_m
+            if params.zmp_saturation_anti_windup and out.saturated:
+                wanted = self._eq9_wanted
+                wanted[0], wanted[1] = qx, qy  # the law's ZMP, after the load-share bound
+                target = saturation_target_xy_m(est.zmp_xy_m, target, wanted, self._eq9_target)
+            shift = self.zmp_control.update(est.zmp_xy_m, target, est.total_force_z_n)
         else:
             shift = self.zmp_control.shift_xy_m
         com, vel = self._com_target, self._com_velocity

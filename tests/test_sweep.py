@@ -210,6 +210,8 @@ def test_controller_choices_set_stepping_and_the_shift_stiffness(tmp_path: Path)
         "step_adjustment: {enabled: true, max_step_width_m: 0.4}}\n"
         "    - {name: k8, sagittal: {law: ecpt}, lateral: {law: ecpt}, "
         "zmp_stiffness_per_s2: 8}\n"
+        "    - {name: aw, sagittal: {law: ecpt}, lateral: {law: ecpt}, "
+        "zmp_saturation_anti_windup: true}\n"
     )
     cases = expand_cases(load_sweep_spec(_spec(tmp_path, text)))
     by_name = {c.controller: c.scenario().controller for c in cases}
@@ -217,7 +219,9 @@ def test_controller_choices_set_stepping_and_the_shift_stiffness(tmp_path: Path)
     assert by_name["stepping"].step_adjustment.enabled is True
     assert by_name["stepping"].step_adjustment.max_step_width_m == 0.4
     stiffness = {name: controller.zmp_stiffness_per_s2 for name, controller in by_name.items()}
-    assert stiffness == {"ankle": 0.0, "stepping": 0.0, "k8": 8.0}
+    assert stiffness == {"ankle": 0.0, "stepping": 0.0, "k8": 8.0, "aw": 0.0}
+    windup = {name: c.zmp_saturation_anti_windup for name, c in by_name.items()}
+    assert windup == {"ankle": False, "stepping": False, "k8": False, "aw": True}
 
 
 def test_shift_stiffness_choice_needs_a_walker_base(tmp_path: Path) -> None:
@@ -228,6 +232,18 @@ def test_shift_stiffness_choice_needs_a_walker_base(tmp_path: Path) -> None:
     assert _error(tmp_path, text) == (
         "<tmp>/spec.yaml:5:62: grid.controller[0].zmp_stiffness_per_s2: the eq. (9) shift "
         "stiffness applies to model: walker only, the base is model: lipm"
+    )
+
+
+def test_anti_windup_choice_needs_a_walker_base(tmp_path: Path) -> None:
+    text = (
+        f"base: {LIPM_BASE}\ngrid:\n  force_n: [10]\n  controller:\n"
+        "    - {name: a, sagittal: {law: ecps}, lateral: {law: ecpt}, "
+        "zmp_saturation_anti_windup: true}\n"
+    )
+    assert _error(tmp_path, text).endswith(
+        "grid.controller[0].zmp_saturation_anti_windup: the eq. (9) saturation anti-windup "
+        "applies to model: walker only, the base is model: lipm"
     )
 
 

@@ -132,6 +132,8 @@ def expand_cases(sweep: LoadedSweep) -> list[SweepCase]:
             doc["controller"]["step_adjustment"] = controller.step_adjustment.model_dump()
         if controller.zmp_stiffness_per_s2 is not None:
             doc["controller"]["zmp_stiffness_per_s2"] = controller.zmp_stiffness_per_s2
+        if controller.zmp_saturation_anti_windup is not None:
+            doc["controller"]["zmp_saturation_anti_windup"] = controller.zmp_saturation_anti_windup
         if model == "walker":
             doc.setdefault("walker", {}).setdefault("ground", {})["kind"] = ground
         push: dict[str, Any] = {

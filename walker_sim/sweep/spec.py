@@ -87,7 +87,8 @@ NonEmpty = Field(min_length=1)
 
 class ControllerChoice(StrictModel):
     """One value of the controller axis: a named (sagittal, lateral) law pair, with the base
-    scenario's step adjustment and eq. (9) shift stiffness unless it sets its own."""
+    scenario's step adjustment and eq. (9) shift stiffness and anti-windup unless it sets its
+    own."""
 
     name: CaseName
     """Used in case ids and file names: letters, digits and '-'."""
@@ -98,6 +99,9 @@ class ControllerChoice(StrictModel):
     zmp_stiffness_per_s2: ShiftStiffness | None = None
     """Stiffness K of the eq. (9) CoM shift for this choice (``controller.zmp_stiffness_per_s2``
     of a scenario; model: walker); none: the base scenario's."""
+    zmp_saturation_anti_windup: bool | None = None
+    """The eq. (9) saturation anti-windup for this choice
+    (``controller.zmp_saturation_anti_windup``; model: walker); none: the base scenario's."""
 
 
 class GaitChoice(StrictModel):
@@ -367,6 +371,14 @@ def load_sweep_spec(path: Path) -> LoadedSweep:
                         ("grid", "controller", i, "zmp_stiffness_per_s2"),
                         f"the eq. (9) shift stiffness applies to model: walker only, the base is "
                         f"model: {scenario.model}",
+                    )
+                )
+            if choice.zmp_saturation_anti_windup is not None:
+                problems.append(
+                    (
+                        ("grid", "controller", i, "zmp_saturation_anti_windup"),
+                        f"the eq. (9) saturation anti-windup applies to model: walker only, the "
+                        f"base is model: {scenario.model}",
                     )
                 )
     if problems:

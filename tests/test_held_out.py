@@ -14,6 +14,7 @@ from walker_sim.analysis.held_out import (
     HeldOutPush,
     draw_pushes,
     held_out_cases,
+    parse_controller_options,
     parse_stepping_options,
     summary_markdown,
     tally,
@@ -108,6 +109,40 @@ def test_stepping_options_go_into_the_stepping_walks_only() -> None:
 def test_bad_stepping_options_are_refused(items: list[str], message: str) -> None:
     with pytest.raises(InputError, match=re.escape(message)):
         parse_stepping_options(items)
+
+
+def test_controller_options_go_into_both_walks() -> None:
+    push = draw_pushes(2037)[21]
+    options = parse_controller_options(
+        ["zmp_saturation_anti_windup=true", "zmp_stiffness_per_s2=8"]
+    )
+    assert options == {"zmp_saturation_anti_windup": True, "zmp_stiffness_per_s2": 8}
+    cases = held_out_cases([push], controller_options=options)
+    for case, plain in zip(cases, held_out_cases([push]), strict=True):
+        assert case.case_id == plain.case_id and case.text != plain.text
+        controller = parse_scenario(case.text, "c.yaml").controller
+        assert controller.zmp_saturation_anti_windup and controller.zmp_stiffness_per_s2 == 8
+        assert controller.sagittal.law == controller.lateral.law == push.law
+        assert "; controller zmp_saturation_anti_windup: true, zmp_stiffness_per_s2: 8." in (
+            case.text
+        )
+    assert not parse_scenario(cases[0].text, "a.yaml").controller.step_adjustment.enabled
+    assert parse_scenario(cases[1].text, "s.yaml").controller.step_adjustment.enabled
+
+
+@pytest.mark.parametrize(
+    ("items", "message"),
+    [
+        (["sagittal=cps"], "'sagittal' is not a setting of controller"),
+        (["step_adjustment=1"], "'step_adjustment' is not a setting of controller"),
+        (["zmp_stifness_per_s2=8"], "did you mean 'zmp_stiffness_per_s2'?"),
+        (["zmp_stiffness_per_s2=-1"], "zmp_stiffness_per_s2: Input should be greater than"),
+        (["zmp_saturation_anti_windup=yes"], "Input should be a valid boolean"),
+    ],
+)
+def test_bad_controller_options_are_refused(items: list[str], message: str) -> None:
+    with pytest.raises(InputError, match=re.escape(message)):
+        parse_controller_options(items)
 
 
 def _row(case_id: str, fell: bool, arrived: bool = False) -> dict[str, str]:
@@ -208,4 +243,12 @@ def test_cli_refuses_a_bad_stepping_option_before_running(tmp_path: Path) -> Non
     assert result.exit_code == 2, result.output
     assert "--stepping tilt_clearance=maybe" in result.output
     assert "Input should be a valid boolean" in result.output
+    assert not (tmp_path / "results.csv").exists() and not (tmp_path / "cases").exists()
+
+
+def test_cli_refuses_a_bad_controller_option_before_running(tmp_path: Path) -> None:
+    args = ["held-out", "--seed", "5", "--controller", "lateral=cpt", "--out", str(tmp_path)]
+    result = CliRunner().invoke(app, args)
+    assert result.exit_code == 2, result.output
+    assert "--controller 'lateral=cpt': 'lateral' is not a setting of controller" in result.output
     assert not (tmp_path / "results.csv").exists() and not (tmp_path / "cases").exists()

@@ -14,7 +14,9 @@ A walk that fixed footholds keep and stepping loses is the set's figure of merit
 stepping should save must not fall" (issue 8). ``stepping_options`` (the CLI's ``--stepping
 KEY=VALUE``) sets fields of ``controller.step_adjustment`` in the stepping walks only, so that a
 set compares an option with fixed footholds; the ankle walks keep their text, and a rerun into the
-same folder reuses them. The cases run through the sweep engine
+same folder reuses them. ``controller_options`` (``--controller KEY=VALUE``) set fields of
+``controller`` in both walks (e.g. ``zmp_saturation_anti_windup``), so that a set compares an
+option with itself on and off in another folder. The cases run through the sweep engine
 (:func:`walker_sim.sweep.execute.run_cases`), so a set is resumable, runs on local processes or
 Dask, and writes ``results.csv`` and ``cases/<id>.yaml`` as a sweep does.
 """
@@ -34,6 +36,7 @@ from ruamel.yaml.error import YAMLError
 from walker_sim.core.capture_point import LAW_NAMES
 from walker_sim.errors import InputError
 from walker_sim.scenario import (
+    ControllerConfig,
     StepAdjustmentConfig,
     _format_loc,
     describe_error,
@@ -119,38 +122,72 @@ def draw_pushes(seed: int, count: int = 40) -> list[HeldOutPush]:
     return pushes
 
 
-def parse_stepping_options(items: Sequence[str]) -> dict[str, Any]:
-    """``KEY=VALUE`` settings of ``controller.step_adjustment`` for the stepping walks, each
-    value read as a YAML scalar (``true``, ``0.2``, ``null``), checked against the scenario
-    schema. Raises InputError naming the item, the key and what was expected."""
-    fields = sorted(set(StepAdjustmentConfig.model_fields) - {"enabled"})
+def _parse_options(
+    items: Sequence[str],
+    flag: str,
+    section: str,
+    model: type[pydantic.BaseModel],
+    fields: Sequence[str],
+    base: Mapping[str, Any],
+    example: str,
+) -> dict[str, Any]:
+    """``KEY=VALUE`` items of `flag` for the fields `fields` of `model` (the scenario section
+    `section`), each value read as a YAML scalar and the whole checked with `base` added."""
     yaml = YAML(typ="safe")
     options: dict[str, Any] = {}
     for item in items:
         key, sep, raw = item.partition("=")
         key = key.strip()
         if not sep or not key:
-            raise InputError(f"--stepping {item!r}: expected KEY=VALUE, e.g. tilt_clearance=true")
+            raise InputError(f"{flag} {item!r}: expected KEY=VALUE, e.g. {example}")
         if key not in fields:
             raise InputError(
-                f"--stepping {item!r}: {key!r} is not a setting of controller.step_adjustment"
+                f"{flag} {item!r}: {key!r} is not a setting of {section}"
                 f"{nearest_key_hint(key, fields)} (expected one of: {', '.join(fields)})"
             )
         if key in options:
-            raise InputError(f"--stepping {item!r}: {key!r} is given twice")
+            raise InputError(f"{flag} {item!r}: {key!r} is given twice")
         try:
             options[key] = yaml.load(raw) if raw.strip() else None
         except YAMLError as exc:
-            raise InputError(f"--stepping {item!r}: the value is not YAML ({exc})") from None
+            raise InputError(f"{flag} {item!r}: the value is not YAML ({exc})") from None
     try:
-        StepAdjustmentConfig.model_validate({"enabled": True, **options})
+        model.model_validate({**base, **options})
     except pydantic.ValidationError as exc:
-        described = (describe_error(err, StepAdjustmentConfig) for err in exc.errors())
+        described = (describe_error(err, model) for err in exc.errors())
         problems = "; ".join(f"{_format_loc(loc)}: {message}" for loc, message in described)
-        raise InputError(
-            f"--stepping {' '.join(items)}: controller.step_adjustment {problems}"
-        ) from None
+        raise InputError(f"{flag} {' '.join(items)}: {section} {problems}") from None
     return options
+
+
+def parse_stepping_options(items: Sequence[str]) -> dict[str, Any]:
+    """``KEY=VALUE`` settings of ``controller.step_adjustment`` for the stepping walks, each
+    value read as a YAML scalar (``true``, ``0.2``, ``null``), checked against the scenario
+    schema. Raises InputError naming the item, the key and what was expected."""
+    fields = sorted(set(StepAdjustmentConfig.model_fields) - {"enabled"})
+    return _parse_options(
+        items,
+        "--stepping",
+        "controller.step_adjustment",
+        StepAdjustmentConfig,
+        fields,
+        {"enabled": True},
+        "tilt_clearance=true",
+    )
+
+
+#: Controller fields that a set fixes itself (the drawn law, and stepping per walk).
+_SET_BY_THE_SET = frozenset({"sagittal", "lateral", "step_adjustment"})
+
+
+def parse_controller_options(items: Sequence[str]) -> dict[str, Any]:
+    """``KEY=VALUE`` settings of ``controller`` for both walks of every push (e.g.
+    ``zmp_saturation_anti_windup=true``), checked as :func:`parse_stepping_options` does; the
+    laws and the step adjustment are the set's own and are refused."""
+    fields = sorted(set(ControllerConfig.model_fields) - _SET_BY_THE_SET)
+    return _parse_options(
+        items, "--controller", "controller", ControllerConfig, fields, {}, "zmp_stiffness_per_s2=8"
+    )
 
 
 def _format_options(options: Mapping[str, Any]) -> str:
@@ -158,20 +195,26 @@ def _format_options(options: Mapping[str, Any]) -> str:
 
 
 def _document(
-    push: HeldOutPush, mode: str, case_id: str, stepping_options: Mapping[str, Any]
+    push: HeldOutPush,
+    mode: str,
+    case_id: str,
+    stepping_options: Mapping[str, Any],
+    controller_options: Mapping[str, Any],
 ) -> dict[str, Any]:
     if mode == "ankle":
-        how = "fixed footholds."
+        how = "fixed footholds"
     elif stepping_options:
-        how = f"with online step adjustment ({_format_options(stepping_options)})."
+        how = f"with online step adjustment ({_format_options(stepping_options)})"
     else:
-        how = "with online step adjustment."
+        how = "with online step adjustment"
+    if controller_options:
+        how += f"; controller {_format_options(controller_options)}"
     step_adjustment: dict[str, Any] = {"enabled": mode == "stepping"}
     if mode == "stepping":
         step_adjustment.update(stepping_options)
     return {
         "name": case_id,
-        "description": f"Held-out push {push.index} of seed {push.seed}: {push.describe()}; {how}",
+        "description": f"Held-out push {push.index} of seed {push.seed}: {push.describe()}; {how}.",
         "model": "walker",
         "seed": 7,
         "gait": dict(GAIT),
@@ -179,6 +222,7 @@ def _document(
             "sagittal": {"law": push.law},
             "lateral": {"law": push.law},
             "step_adjustment": step_adjustment,
+            **controller_options,
         },
         "walker": {"ground": {"kind": push.ground}},
         "pushes": [
@@ -194,16 +238,20 @@ def _document(
 
 
 def held_out_cases(
-    pushes: Sequence[HeldOutPush], stepping_options: Mapping[str, Any] | None = None
+    pushes: Sequence[HeldOutPush],
+    stepping_options: Mapping[str, Any] | None = None,
+    controller_options: Mapping[str, Any] | None = None,
 ) -> list[SweepCase]:
     """Two cases per push (``ankle``, ``stepping``), sorted by case id; ``stepping_options``
-    (from :func:`parse_stepping_options`) go into the stepping walks' step adjustment."""
+    (from :func:`parse_stepping_options`) go into the stepping walks' step adjustment,
+    ``controller_options`` (:func:`parse_controller_options`) into both walks' controller."""
     options = dict(stepping_options or {})
+    controller = dict(controller_options or {})
     cases = []
     for push in pushes:
         for mode in MODES:
             case_id = f"{push.name}_{mode}"
-            doc = _document(push, mode, case_id, options)
+            doc = _document(push, mode, case_id, options, controller)
             cases.append(
                 SweepCase(
                     case_id=case_id,

@@ -47,6 +47,15 @@ def register(app: typer.Typer) -> None:
                 "e.g. tilt_clearance=true). The fixed-foothold walks are unchanged and reused.",
             ),
         ] = None,
+        controller: Annotated[
+            list[str] | None,
+            typer.Option(
+                metavar="KEY=VALUE",
+                help="A controller setting for both walks of every push (repeat; e.g. "
+                "zmp_saturation_anti_windup=true, zmp_stiffness_per_s2=8); the laws and the step "
+                "adjustment are the set's own.",
+            ),
+        ] = None,
         workers: WorkersOption = None,
         dask: DaskOption = None,
     ) -> None:
@@ -59,6 +68,7 @@ def register(app: typer.Typer) -> None:
         from walker_sim.analysis.held_out import (
             draw_pushes,
             held_out_cases,
+            parse_controller_options,
             parse_stepping_options,
             summary_markdown,
         )
@@ -71,11 +81,12 @@ def register(app: typer.Typer) -> None:
         try:
             pushes = [p for s in seed for p in draw_pushes(s, count)]
             options = parse_stepping_options(stepping or [])
+            controller_options = parse_controller_options(controller or [])
         except InputError as exc:
             typer.echo(f"error: {exc}", err=True)
             raise typer.Exit(EXIT_INPUT) from None
         out_folder(out)
-        cases = held_out_cases(pushes, options)
+        cases = held_out_cases(pushes, options, controller_options)
         summary = run_with_progress(
             "held-out " + ",".join(str(s) for s in seed),
             out,

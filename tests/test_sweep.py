@@ -458,6 +458,20 @@ def test_heat_map_marks_cells_where_a_weaker_push_fell(tmp_path: Path) -> None:
     assert write_heatmaps(rows, tmp_path) == [tmp_path / "heatmap_c.png"]
 
 
+def test_heat_map_with_many_directions_keeps_its_labels_apart() -> None:
+    from walker_sim.sweep.heatmap import heatmap_figure, survived_impulse_map
+
+    few = [_row(100, d, False) for d in (0, 90, 180)]
+    many = [_row(100, d, False) for d in range(-180, 180, 18)]  # 20 directions
+    small = heatmap_figure("c", survived_impulse_map(few)["c"], vmax=20.0)
+    wide = heatmap_figure("c", survived_impulse_map(many)["c"], vmax=20.0)
+    assert small.get_figwidth() == 4.8
+    assert wide.get_figwidth() > 20 * 0.4  # about 0.4 in per column
+    labels = wide.axes[0].get_xticklabels()
+    assert len(labels) == 20 and all(label.get_rotation() == 90 for label in labels)
+    assert all(label.get_rotation() == 0 for label in small.axes[0].get_xticklabels())
+
+
 def test_bad_push_body_stops_the_sweep_naming_the_case(tmp_path: Path) -> None:
     """A case that fails as bad input at run time (here a body past the load check) stops the
     sweep, naming its case file."""

@@ -28,6 +28,9 @@ PanelKey = tuple[str, str, int, float]
 
 COLORBAR_LABEL = "largest survived impulse [N s]\n(a weaker push may fall)"
 WEAKER_FELL_MARK = "×"
+#: More directions than this: x labels turned upright, cell values smaller, panels wider.
+CROWDED_DIRECTIONS = 10
+PANEL_WIDTH_PER_DIRECTION_IN = 0.42
 WEAKER_FELL_NOTE = f"{WEAKER_FELL_MARK}: a weaker push of that cell fell"
 
 
@@ -77,6 +80,9 @@ def _draw_panel(ax: Axes, key: PanelKey, panel: Panel, vmax: float) -> AxesImage
         panel.impulse, origin="lower", aspect="auto", vmin=0.0, vmax=vmax, cmap="viridis"
     )
     ax.set_xticks(range(len(panel.directions)), [f"{d:g}" for d in panel.directions])
+    crowded = len(panel.directions) > CROWDED_DIRECTIONS
+    if crowded:  # 20 directions of 18 deg overlapped their labels
+        ax.tick_params(axis="x", labelrotation=90, labelsize=8)
     ax.set_yticks(range(len(panel.phases)), [f"{p:g}" for p in panel.phases])
     ax.set_xlabel("push direction [deg] (0 = forward, 90 = left)")
     ax.set_ylabel("onset phase of single support")
@@ -85,7 +91,15 @@ def _draw_panel(ax: Axes, key: PanelKey, panel: Panel, vmax: float) -> AxesImage
     ax.set_title(f"{where}step {step}, {duration:g} s push", fontsize=10)
     for (i, j), value in np.ndenumerate(panel.impulse):
         color = "black" if value > 0.6 * vmax else "white"
-        ax.text(j, i, f"{value:.3g}", ha="center", va="center", fontsize=8, color=color)
+        ax.text(
+            j,
+            i,
+            f"{value:.3g}",
+            ha="center",
+            va="center",
+            fontsize=6 if crowded else 8,
+            color=color,
+        )
         if panel.weaker_fell[i, j]:
             ax.text(
                 j + 0.45, i + 0.45, WEAKER_FELL_MARK, ha="right", va="top", fontsize=9, color="red"
@@ -98,7 +112,9 @@ def heatmap_figure(controller: str, panels: Mapping[PanelKey, Panel], vmax: floa
     n = len(panels)
     cols = min(n, 3)
     rows_n = math.ceil(n / cols)
-    fig = Figure(figsize=(4.8 * cols, 3.8 * rows_n), layout="constrained")
+    directions = max(len(p.directions) for p in panels.values()) if panels else 1
+    panel_width = max(4.8, PANEL_WIDTH_PER_DIRECTION_IN * directions + 1.5)
+    fig = Figure(figsize=(panel_width * cols, 3.8 * rows_n), layout="constrained")
     FigureCanvasAgg(fig)
     axes = fig.subplots(rows_n, cols, squeeze=False)
     image = None

@@ -193,9 +193,10 @@ class ControllerConfig(StrictModel):
     per second what a push wound into it (full-body model only; our addition, off by default;
     see zmp_control and README "eq. (9) with damping")."""
     zmp_saturation_anti_windup: bool = False
-    """eq. (9) counts a measured ZMP between the applied (projected) ZMP and the law's own as on
-    target while the projection is active, instead of driving it back inside the ZMP margin
-    (full-body model only; our addition, off by default)."""
+    """While the measured CP is outside the controller's support polygon, eq. (9) counts a
+    measured ZMP between the applied (projected) ZMP and the law's own as on target, instead of
+    driving it back inside the ZMP margin (full-body model only; our addition, off by default;
+    see zmp_control)."""
     zmp_margin_m: Annotated[float, Field(ge=0.0, le=0.05, allow_inf_nan=False)] = 0.03
     """Project the desired ZMP this far inside each sole's edges (full-body model; 0: the edge)."""
     step_adjustment: StepAdjustmentConfig = StepAdjustmentConfig()

@@ -66,8 +66,9 @@ class WalkingParams:
     zmp_margin_m: float = 0.0  # the desired ZMP is projected this far inside each sole's edges
     zmp_damping_per_s: float = 8.0
     zmp_stiffness_per_s2: float = 0.0  # K of eq. (9)'s shift (0: a pure integral, the default)
-    # eq. (9) takes a measured ZMP between the applied (projected) ZMP and the law's own as
-    # on target, instead of driving it back to the projection (False: the paper's point target).
+    # While the measured CP is outside the controller's polygon, eq. (9) takes a measured ZMP
+    # between the applied (projected) ZMP and the law's own as on target, instead of driving it
+    # back to the projection (False: the paper's point target, always).
     zmp_saturation_anti_windup: bool = False
     com_cost: float = 100.0
     foot_cost: float = 1000.0
@@ -276,7 +277,12 @@ class WalkingController:
         # Inner loop, eq. (9): the measured-to-desired ZMP error shifts the CoM reference.
         if est.zmp_valid:
             target = out.zmp_applied_xy_m
-            if params.zmp_saturation_anti_windup and out.saturated:
+            if (
+                params.zmp_saturation_anti_windup
+                and out.saturated
+                and not bool(polygon.contains(est.cp_xy_m))
+            ):
+                # The CP is beyond the support: only a ZMP at its edge slows the fall.
                 wanted = self._eq9_wanted
                 wanted[0], wanted[1] = qx, qy  # the law's ZMP, after the load-share bound
                 target = saturation_target_xy_m(est.zmp_xy_m, target, wanted, self._eq9_target)

@@ -20,11 +20,14 @@ Also not in the paper, and off by default: a saturation anti-windup
 the law's ZMP projected inside each sole's edges less the ZMP margin. When the law asks for more
 than the projection gives, a robot rolling on its toe has its measured ZMP at the sole's edge,
 beyond the projected one, and eq. (9) reads that as an error: it shifts the CoM reference
-towards the fall, to bring the ZMP back inside the margin, and winds up to its clamp. The
-option counts a measured ZMP between the projected ZMP and the law's own as on target (the
-conditional integration of control anti-windup). Traced on the 0.7-swing forward CPS push
-with stepping: the shift sat at its +0.1 m clamp for the last three steps, the CoM reference
-10 cm ahead of the plan, and the robot fell in the final stand; with the option it arrives.
+towards the fall, to bring the ZMP back inside the margin, and winds up to its clamp. While
+the measured CP is outside the controller's polygon, where only a ZMP at the edge slows the
+fall, the option counts a measured ZMP between the projected ZMP and the law's own as on
+target (the conditional integration of control anti-windup). Traced on the 0.7-swing forward
+CPS push with stepping: the shift sat at its +0.1 m clamp for the last three steps, the CoM
+reference 10 cm ahead of the plan, and the robot fell in the final stand; with the option it
+walks. (Applied whenever the ZMP saturates, CP inside or not, it cost CPT walks, whose gain of
+about 5 saturates the ZMP on small errors: docs/step_adjustment.md.)
 
 Also not in the paper, and off by default: a stiffness on the shift, ẍ_d = … − K x_d
 (``stiffness_per_s2``). Without it the shift is a pure integral of the ZMP error and keeps

@@ -590,11 +590,17 @@ def test_an_interrupt_keeps_the_results_of_the_running_jobs(signum: int) -> None
         signal_at = time.monotonic()
         os.kill(os.getpid(), signum)
 
-    with sigterm_as_interrupt(), pytest.raises(KeyboardInterrupt) as info:
-        for x in ProcessExecutor(2).map_unordered(_slow_identity, [1, 2, 3, 4, 5, 6]):
-            got.append(x)
-            if len(got) == 1:  # jobs 1 and 2 done, 3 and 4 about to run
-                threading.Timer(0.5, send).start()
+    # Python leaves SIGINT ignored when it starts with it ignored (a job put in the background
+    # by a non-interactive shell): the test needs Python's own Ctrl-C handler either way.
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        with sigterm_as_interrupt(), pytest.raises(KeyboardInterrupt) as info:
+            for x in ProcessExecutor(2).map_unordered(_slow_identity, [1, 2, 3, 4, 5, 6]):
+                got.append(x)
+                if len(got) == 1:  # jobs 1 and 2 done, 3 and 4 about to run
+                    threading.Timer(0.5, send).start()
+    finally:
+        signal.signal(signal.SIGINT, previous)
     assert isinstance(info.value, Terminated) == (signum == signal.SIGTERM)
     # Jobs 1 (and maybe 2) came before the signal, the two running at it after it.
     assert sorted(got) in ([1, 2, 3], [1, 2, 3, 4])

@@ -588,7 +588,7 @@ def _element_type(annotation: Any) -> Any:
     return None
 
 
-def _format_loc(loc: Sequence[str | int]) -> str:
+def format_loc(loc: Sequence[str | int]) -> str:
     out = ""
     for part in loc:
         out += f"[{part}]" if isinstance(part, int) else (f".{part}" if out else str(part))
@@ -678,7 +678,7 @@ def parse_scenario(text: str, source: str, default_name: str | None = None) -> S
     except _PlainError as exc:
         pos = _position(root, exc.path)
         where = f"{source}:{pos[0]}:{pos[1]}" if pos else source
-        raise ScenarioError(f"{where}: {_format_loc(exc.path)}: {exc.message}") from None
+        raise ScenarioError(f"{where}: {format_loc(exc.path)}: {exc.message}") from None
     except RecursionError as exc:
         raise ScenarioError(f"{source}: YAML document nested too deeply") from exc
     if "name" not in plain and default_name is not None:
@@ -703,7 +703,7 @@ def located_problems(
     for loc, message in problems:
         pos = _position(root, loc)
         where = f"{source}:{pos[0]}:{pos[1]}" if pos else source
-        lines.append(f"{where}: {_format_loc(loc)}: {message}")
+        lines.append(f"{where}: {format_loc(loc)}: {message}")
     return "\n".join(lines)
 
 

@@ -38,8 +38,8 @@ from walker_sim.errors import InputError
 from walker_sim.scenario import (
     ControllerConfig,
     StepAdjustmentConfig,
-    _format_loc,
     describe_error,
+    format_loc,
     nearest_key_hint,
 )
 from walker_sim.sweep.cases import SweepCase, dump_yaml, yaml_scalar
@@ -155,7 +155,7 @@ def _parse_options(
         model.model_validate({**base, **options})
     except pydantic.ValidationError as exc:
         described = (describe_error(err, model) for err in exc.errors())
-        problems = "; ".join(f"{_format_loc(loc)}: {message}" for loc, message in described)
+        problems = "; ".join(f"{format_loc(loc)}: {message}" for loc, message in described)
         raise InputError(f"{flag} {' '.join(items)}: {section} {problems}") from None
     return options
 

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from walker_sim.scenario import Scenario, validation_input
-from walker_sim.sweep.spec import LoadedSweep, SweepSpecError
+from walker_sim.sweep.spec import EQ9_CHOICES, LoadedSweep, SweepSpecError
 
 
 def _num(value: float) -> str:
@@ -130,10 +130,9 @@ def expand_cases(sweep: LoadedSweep) -> list[SweepCase]:
         doc["controller"]["lateral"] = controller.lateral.model_dump(exclude_defaults=True)
         if controller.step_adjustment is not None:
             doc["controller"]["step_adjustment"] = controller.step_adjustment.model_dump()
-        if controller.zmp_stiffness_per_s2 is not None:
-            doc["controller"]["zmp_stiffness_per_s2"] = controller.zmp_stiffness_per_s2
-        if controller.zmp_saturation_anti_windup is not None:
-            doc["controller"]["zmp_saturation_anti_windup"] = controller.zmp_saturation_anti_windup
+        for key, _ in EQ9_CHOICES:
+            if getattr(controller, key) is not None:
+                doc["controller"][key] = getattr(controller, key)
         if model == "walker":
             doc.setdefault("walker", {}).setdefault("ground", {})["kind"] = ground
         push: dict[str, Any] = {

@@ -104,6 +104,13 @@ class ControllerChoice(StrictModel):
     (``controller.zmp_saturation_anti_windup``; model: walker); none: the base scenario's."""
 
 
+#: The eq. (9) settings a controller choice may set, as ``controller.<key>`` of its cases.
+EQ9_CHOICES = (
+    ("zmp_stiffness_per_s2", "the eq. (9) shift stiffness"),
+    ("zmp_saturation_anti_windup", "the eq. (9) saturation anti-windup"),
+)
+
+
 class GaitChoice(StrictModel):
     """One value of the gait axis: a named change to the base scenario's gait (the keys of
     ``gait`` in a scenario, every one of them; the ones not given keep the base's values).
@@ -365,22 +372,14 @@ def load_sweep_spec(path: Path) -> LoadedSweep:
                         f"{scenario.model}",
                     )
                 )
-            if choice.zmp_stiffness_per_s2 is not None:
-                problems.append(
-                    (
-                        ("grid", "controller", i, "zmp_stiffness_per_s2"),
-                        f"the eq. (9) shift stiffness applies to model: walker only, the base is "
-                        f"model: {scenario.model}",
-                    )
+            problems.extend(
+                (
+                    ("grid", "controller", i, key),
+                    f"{what} applies to model: walker only, the base is model: {scenario.model}",
                 )
-            if choice.zmp_saturation_anti_windup is not None:
-                problems.append(
-                    (
-                        ("grid", "controller", i, "zmp_saturation_anti_windup"),
-                        f"the eq. (9) saturation anti-windup applies to model: walker only, the "
-                        f"base is model: {scenario.model}",
-                    )
-                )
+                for key, what in EQ9_CHOICES
+                if getattr(choice, key) is not None
+            )
     if problems:
         _raise(source, root, problems)
     base_plain = _to_plain(_yaml().load(base.text), ())

@@ -21,6 +21,7 @@ from walker_sim.control.step_adjustment import (
     predicted_com_xy_m,
     replanned_swing,
     sole_corner_drop_m,
+    speed_limited_target,
     support_zmp_and_offset_xy_m,
 )
 from walker_sim.control.swing import SwingTrajectory
@@ -327,6 +328,64 @@ def test_replanned_swing_is_continuous_holds_clearance_and_lands_at_rest() -> No
         assert fd == pytest.approx(new.height(t)[1], abs=1e-5)
 
 
+def _peak_speed_m_s(swing: AdjustedSwing) -> float:
+    times = np.linspace(swing.start_time_s, swing.start_time_s + swing.arrival_s, 2001)
+    return max(float(np.hypot(*swing.horizontal(t)[1][0:2])) for t in times)
+
+
+@pytest.mark.parametrize(
+    ("t0", "target"),
+    [
+        (1.64, (0.10, 0.10)),  # 0.2 s before touchdown, sent back 0.4 m against a forward swing
+        (1.50, (0.50, 0.45)),  # mid swing, 0.35 m sideways
+        (1.70, (0.75, 0.10)),  # late, 0.25 m further ahead
+    ],
+)
+def test_a_move_is_cut_where_the_replanned_swing_reaches_the_speed_limit(
+    t0: float, target: tuple[float, float]
+) -> None:
+    swing = SwingTrajectory.plan(
+        1.0, 0.84, np.array([0.0, 0.1, 0.0]), np.array([0.5, 0.1, 0.0]), 0.05
+    )
+    current, wanted = np.array([0.5, 0.1]), np.array(target)
+    end, settle, limit = swing.end_time_s, 0.05, 1.5
+    unlimited = replanned_swing(swing, t0, np.array([*wanted, 0.0]), settle)
+    assert _peak_speed_m_s(unlimited) > limit  # the case needs the limit
+    cut = speed_limited_target(swing, t0, current, wanted, settle, end, limit)
+    # On the way from the current landing point to the wanted one, not past it ...
+    s = float((cut - current) @ (wanted - current) / ((wanted - current) @ (wanted - current)))
+    assert 0.0 < s < 1.0
+    assert np.allclose(cut, current + s * (wanted - current), atol=1e-12)
+    # ... and exactly where the swing re-planned to it peaks at the limit (to the sampling).
+    limited = replanned_swing(swing, t0, np.array([*cut, 0.0]), settle)
+    assert _peak_speed_m_s(limited) == pytest.approx(limit, rel=0.01)
+    # A move the limit allows is kept whole.
+    small = current + 0.02 * (wanted - current) / np.linalg.norm(wanted - current)
+    assert np.array_equal(
+        speed_limited_target(swing, t0, current, small, settle, end, limit), small
+    )
+
+
+def test_no_move_when_the_swing_is_already_faster_than_the_limit() -> None:
+    swing = SwingTrajectory.plan(
+        1.0, 0.84, np.array([0.0, 0.1, 0.0]), np.array([0.5, 0.1, 0.0]), 0.05
+    )
+    current = np.array([0.5, 0.1])
+    # Mid swing the nominal swing moves at 1.875 x 0.5 m / 0.84 s = 1.12 m/s.
+    cut = speed_limited_target(swing, 1.42, current, np.array([0.2, 0.1]), 0.05, 1.84, 0.8)
+    assert np.array_equal(cut, current)
+
+
+def test_the_speed_limit_is_checked() -> None:
+    assert (
+        StepAdjustmentParams(max_replanned_swing_speed_m_s=None).max_replanned_swing_speed_m_s
+        is None
+    )
+    for bad in (0.0, -1.0, math.inf, math.nan):
+        with pytest.raises(InputError, match="max_replanned_swing_speed_m_s"):
+            StepAdjustmentParams(max_replanned_swing_speed_m_s=bad)
+
+
 def _rotation_rpy(roll: float, pitch: float, yaw: float) -> np.ndarray:
     cr, sr, cp, sp, cy, sy = (f(a) for a in (roll, pitch, yaw) for f in (math.cos, math.sin))
     rx = np.array([[1.0, 0.0, 0.0], [0.0, cr, -sr], [0.0, sr, cr]])
@@ -591,3 +650,33 @@ def test_keeping_both_feet_loaded_in_the_final_stand_brings_the_pushed_cpt_walk_
     )
     assert not rocking.fell
     assert rocking.metrics["final_com_speed_m_s"] > 0.1
+
+
+@pytest.mark.slow
+def test_the_swing_speed_limit_keeps_a_late_backward_push_up() -> None:
+    """Held-out push 2047 h24 (153 N backward for 0.1 s from 69 % of step 2, eCPT, rigid), with
+    stepping and without the eq. (9) anti-windup: the step pulled back 0.4 m in its last 0.2 s
+    struck the ground 0.23 m short and the robot fell; with the re-planned swing held to 2 m/s
+    the move is what the swing can make, and the walk stays up."""
+    path = (
+        Path(__file__).parents[1] / "scenarios/push_recovery/backward_late_ecpt_rigid_stepping.yaml"
+    )
+    text = path.read_text()
+    limited = text.replace(
+        "  step_adjustment: {enabled: true}",
+        "  zmp_saturation_anti_windup: false\n  step_adjustment: {enabled: true}",
+    )
+    unlimited = limited.replace(
+        "step_adjustment: {enabled: true}",
+        "step_adjustment: {enabled: true, max_replanned_swing_speed_m_s: null}",
+    )
+    assert text != limited != unlimited
+    assert StepAdjustmentParams().max_replanned_swing_speed_m_s == pytest.approx(2.0)
+    kept, _ = run_scenario(
+        LoadedScenario(parse_scenario(limited, str(path), "limited"), None, limited), None
+    )
+    assert not kept.fell, kept.fall_reason
+    lost, _ = run_scenario(
+        LoadedScenario(parse_scenario(unlimited, str(path), "unlimited"), None, unlimited), None
+    )
+    assert lost.fell

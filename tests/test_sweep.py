@@ -220,8 +220,11 @@ def test_controller_choices_set_stepping_and_the_shift_stiffness(tmp_path: Path)
     assert by_name["stepping"].step_adjustment.max_step_width_m == 0.4
     stiffness = {name: controller.zmp_stiffness_per_s2 for name, controller in by_name.items()}
     assert stiffness == {"ankle": 0.0, "stepping": 0.0, "k8": 8.0, "aw": 0.0}
-    windup = {name: c.zmp_saturation_anti_windup for name, c in by_name.items()}
-    assert windup == {"ankle": False, "stepping": False, "k8": False, "aw": True}
+    from walker_sim.control.scenario_run import anti_windup_axes
+
+    windup = {name: anti_windup_axes(c) for name, c in by_name.items()}
+    on, off = (True, True), (False, False)  # by default on with stepping for laws but CPT
+    assert windup == {"ankle": off, "stepping": on, "k8": off, "aw": on}
 
 
 def test_shift_stiffness_choice_needs_a_walker_base(tmp_path: Path) -> None:

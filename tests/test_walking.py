@@ -180,6 +180,51 @@ def test_saturation_target_takes_a_measured_zmp_between_projection_and_law_as_on
     np.testing.assert_allclose(got, target, atol=1e-15)
 
 
+def test_saturation_target_leaves_an_axis_without_the_anti_windup_at_the_applied_zmp() -> None:
+    applied, wanted, measured = (
+        np.array([0.57, -0.10]),
+        np.array([0.70, -0.08]),
+        np.array([0.60, -0.09]),
+    )
+    both = saturation_target_xy_m(measured, applied, wanted, np.zeros(2))
+    np.testing.assert_array_equal(both, [0.60, -0.09])
+    x_only = saturation_target_xy_m(measured, applied, wanted, np.zeros(2), (True, False))
+    np.testing.assert_array_equal(x_only, [0.60, -0.10])
+    y_only = saturation_target_xy_m(measured, applied, wanted, np.zeros(2), (False, True))
+    np.testing.assert_array_equal(y_only, [0.57, -0.09])
+
+
+@pytest.mark.parametrize(
+    ("controller", "axes"),
+    [
+        ({}, (False, False)),  # fixed footholds: the paper's eq. (9)
+        ({"step_adjustment": {"enabled": True}}, (True, True)),
+        ({"sagittal": {"law": "cpt"}, "step_adjustment": {"enabled": True}}, (False, True)),
+        (
+            {
+                "sagittal": {"law": "cpt"},
+                "lateral": {"law": "cpt"},
+                "step_adjustment": {"enabled": True},
+            },
+            (False, False),
+        ),
+        ({"zmp_saturation_anti_windup": True}, (True, True)),
+        ({"lateral": {"law": "cpt"}, "zmp_saturation_anti_windup": True}, (True, True)),
+        (
+            {"zmp_saturation_anti_windup": False, "step_adjustment": {"enabled": True}},
+            (False, False),
+        ),
+    ],
+)
+def test_the_anti_windup_is_on_by_default_with_stepping_for_every_law_but_cpt(
+    controller: dict[str, object], axes: tuple[bool, bool]
+) -> None:
+    from walker_sim.control.scenario_run import anti_windup_axes
+    from walker_sim.scenario import ControllerConfig
+
+    assert anti_windup_axes(ControllerConfig.model_validate(controller)) == axes
+
+
 def test_saturation_target_is_the_applied_zmp_without_a_projection() -> None:
     applied = np.array([0.31, -0.02])
     for measured in ([0.5, 0.5], [0.0, -0.3], [0.31, -0.02]):

@@ -149,6 +149,14 @@ class StepAdjustmentConfig(StrictModel):
     """An earlier touchdown is never less than this far ahead."""
     max_swing_speed_m_s: Annotated[float, Field(gt=0.0, le=10.0, allow_inf_nan=False)] = 1.0
     """Nor so early that the swing foot must average more than this to its landing point."""
+    max_replanned_swing_speed_m_s: (
+        Annotated[float, Field(gt=0.0, le=20.0, allow_inf_nan=False)] | None
+    ) = 2.0
+    """A predicted move is cut short where the re-planned swing would move the foot faster than
+    this (the peak horizontal speed of the swing reference, from its current position, velocity
+    and acceleration; null: no limit). A nominal swing peaks at 1.1 m/s. Without the limit a
+    foot sent 0.4 m back in the last 0.2 s of its swing struck the ground 0.23 m short of its
+    target and the robot fell (docs/step_adjustment.md, "A speed limit on re-planned swings")."""
     min_double_support_load: Annotated[float, Field(ge=0.0, lt=0.5, allow_inf_nan=False)] = 0.15
     """In the double support after a landing that a prediction moved, each foot carries at least
     this share of the weight (the desired ZMP is kept between the feet; 0: not at all). Without
@@ -192,11 +200,13 @@ class ControllerConfig(StrictModel):
     """Stiffness K of the eq. (9) CoM shift, ẍ_d gets −K x_d: the shift forgets at about K/D
     per second what a push wound into it (full-body model only; our addition, off by default;
     see zmp_control and README "eq. (9) with damping")."""
-    zmp_saturation_anti_windup: bool = False
+    zmp_saturation_anti_windup: bool | None = None
     """While the measured CP is outside the controller's support polygon, eq. (9) counts a
     measured ZMP between the applied (projected) ZMP and the law's own as on target, instead of
-    driving it back inside the ZMP margin (full-body model only; our addition, off by default;
-    see zmp_control)."""
+    driving it back inside the ZMP margin (full-body model only; our addition; see
+    zmp_control). null, the default: on with step adjustment, on each axis whose law is not
+    CPT, and off with fixed footholds (the paper's experiments); true / false: on / off on both
+    axes whatever the laws (docs/step_adjustment.md, "An anti-windup for eq. (9)")."""
     zmp_margin_m: Annotated[float, Field(ge=0.0, le=0.05, allow_inf_nan=False)] = 0.03
     """Project the desired ZMP this far inside each sole's edges (full-body model; 0: the edge)."""
     step_adjustment: StepAdjustmentConfig = StepAdjustmentConfig()

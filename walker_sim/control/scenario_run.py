@@ -23,7 +23,12 @@ from walker_sim.logs.recorder import Recorder, seconds_to_ns
 from walker_sim.robot import names
 from walker_sim.robot.walker import WalkerModel, load_walker
 from walker_sim.runner import RunOutcome
-from walker_sim.scenario import LoadedScenario, Scenario, StepAdjustmentConfig
+from walker_sim.scenario import (
+    ControllerConfig,
+    LoadedScenario,
+    Scenario,
+    StepAdjustmentConfig,
+)
 from walker_sim.scenario_convert import (
     gait_params,
     law_spec,
@@ -146,9 +151,24 @@ def step_adjustment_params(
         tilt_clearance=config.tilt_clearance,
         min_retimed_time_left_s=config.min_retimed_time_left_s,
         max_swing_speed_m_s=config.max_swing_speed_m_s,
+        max_replanned_swing_speed_m_s=config.max_replanned_swing_speed_m_s,
         max_extra_steps=config.max_extra_steps,
         min_double_support_load=config.min_double_support_load,
         final_stand_load_share=config.final_stand_load_share,
+    )
+
+
+def anti_windup_axes(controller: ControllerConfig) -> tuple[bool, bool]:
+    """Per axis (x, y), whether eq. (9) runs with the saturation anti-windup: the setting when
+    given, else on with step adjustment for each axis whose law is not CPT (whose gain of about
+    5 on the CP error lost walks with it: docs/step_adjustment.md) and off with fixed footholds."""
+    setting = controller.zmp_saturation_anti_windup
+    if setting is not None:
+        return (setting, setting)
+    stepping = controller.step_adjustment.enabled
+    return (
+        stepping and controller.sagittal.law != "cpt",
+        stepping and controller.lateral.law != "cpt",
     )
 
 
@@ -209,7 +229,7 @@ class WalkerRun:
             zmp_margin_m=scenario.controller.zmp_margin_m,
             zmp_damping_per_s=scenario.controller.zmp_damping_per_s,
             zmp_stiffness_per_s2=scenario.controller.zmp_stiffness_per_s2,
-            zmp_saturation_anti_windup=scenario.controller.zmp_saturation_anti_windup,
+            zmp_saturation_anti_windup=anti_windup_axes(scenario.controller),
             step_adjustment=step_adjustment_params(
                 scenario.controller.step_adjustment, scenario.controller.touchdown_replan_m
             ),

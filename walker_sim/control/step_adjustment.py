@@ -51,6 +51,14 @@ depend on the step's own duration, so with touchdown T from now the planned CP i
 ``min_retimed_time_left_s`` and no faster than ``max_swing_speed_m_s`` on average for the foot.
 The plan's step shrinks by the time gained; later steps keep their durations.
 
+A move is also cut short where the swing re-planned to it would move the foot faster than
+``max_replanned_swing_speed_m_s`` (2 m/s; a nominal swing peaks at 1.1 m/s): the quintic from
+the swing's current state is affine in its end point, so the largest fraction of the move that
+keeps the sampled speed profile under the limit has a closed form (:func:`speed_limited_target`).
+Late in a swing the CP's answer can be decimetres: a foot sent 0.4 m back in the last 0.2 s
+struck the ground 0.23 m short of its target, and the robot fell, where the foot left nearer its
+plan keeps the walk up (docs/step_adjustment.md, "A speed limit on re-planned swings").
+
 The swing foot is re-planned from the state of its current reference trajectory (position,
 velocity and acceleration, horizontally and in height: no jump in the foot task) to the new
 foothold, reaching it at rest ``swing_settle_s`` before the planned touchdown with the sole held at
@@ -136,6 +144,9 @@ class StepAdjustmentParams:
     max_swing_speed_m_s: float = 1.0  # ... and at most this mean speed to the landing point
     retime_resolution_s: float = 0.01  # touchdown moves earlier in steps of this
     retime_residual_m: float = 0.02  # landing error left by the reach limits that retimes a step
+    # A predicted move is cut short where the re-planned swing would move the foot faster than
+    # this (peak horizontal speed of the swing reference from its current state; None: no limit).
+    max_replanned_swing_speed_m_s: float | None = 2.0
     max_extra_steps: int = 0  # end-of-walk steps that may be added (even: two at a time; 0: none)
     extra_step_trigger_m: float = 0.02  # CP this far outside the final support asks for them
     extra_step_confirm_s: float = 0.02  # ... for this long without a break
@@ -163,6 +174,12 @@ class StepAdjustmentParams:
             raise InputError(
                 f"StepAdjustmentParams.max_reach_from_com_m = {self.max_reach_from_com_m!r} is "
                 "invalid: expected a finite number > 0 or None"
+            )
+        speed = self.max_replanned_swing_speed_m_s
+        if speed is not None and not (math.isfinite(speed) and speed > 0.0):
+            raise InputError(
+                f"StepAdjustmentParams.max_replanned_swing_speed_m_s = {speed!r} is invalid: "
+                "expected a finite number > 0 or None"
             )
         if self.landing_dead_band_m is not None and not (
             math.isfinite(self.landing_dead_band_m) and self.landing_dead_band_m >= 0.0
@@ -384,6 +401,59 @@ def sole_corner_drop_m(rotation: NDArray[np.float64], half_size_m: NDArray[np.fl
     )
 
 
+#: Samples of the re-planned swing's speed profile in :func:`speed_limited_target`.
+SPEED_SAMPLES = 41
+
+
+def replan_arrival_s(time_left_s: float, settle_s: float) -> float:
+    """When a swing re-planned ``time_left_s`` before touchdown reaches its landing point."""
+    return max(time_left_s - settle_s, 0.5 * time_left_s)
+
+
+def speed_limited_target(
+    swing: SwingTrajectory,
+    time_s: float,
+    current_xy_m: NDArray[np.float64],
+    target_xy_m: NDArray[np.float64],
+    settle_s: float,
+    end_time_s: float,
+    max_speed_m_s: float,
+) -> NDArray[np.float64]:
+    """The point current + s (target − current), s in [0, 1] largest, to which the swing
+    re-planned at ``time_s`` (:func:`replanned_swing`) keeps its horizontal speed at most
+    ``max_speed_m_s``; ``current_xy_m`` itself when even the swing to it is faster.
+
+    The quintic from the swing's state is affine in its end point: its velocity at τ is that of
+    the swing to the current landing point plus (target − current) k(τ), with
+    k(τ) = 30 τ² (T − τ)² / T⁵ the velocity of a rest-to-rest quintic of unit length over the
+    arrival time T. At each sample τ_i the bound |u_i + s k_i w|² <= v² is a quadratic in s."""
+    position, velocity = swing.horizontal(time_s)
+    acceleration = swing.horizontal_acceleration(time_s)
+    arrival = replan_arrival_s(end_time_s - time_s, settle_s)
+    current = np.asarray(current_xy_m, dtype=float)
+    move = np.asarray(target_xy_m, dtype=float) - current
+    coefficients = quintic_coefficients(
+        position[0:2], velocity[0:2], acceleration[0:2], current, arrival
+    )
+    tau = np.linspace(0.0, arrival, SPEED_SAMPLES)
+    dpowers = np.stack(
+        [np.zeros_like(tau), np.ones_like(tau), 2 * tau, 3 * tau**2, 4 * tau**3, 5 * tau**4], axis=1
+    )
+    u = dpowers @ coefficients  # (samples, 2): the swing to the current landing point
+    k = 30.0 * tau**2 * (arrival - tau) ** 2 / arrival**5
+    c = np.einsum("ij,ij->i", u, u) - max_speed_m_s**2
+    if np.any(c > 0.0):
+        return current
+    a = k**2 * float(move @ move)
+    b = 2.0 * k * (u @ move)
+    bounded = a > 0.0
+    if not np.any(bounded):
+        return current + move
+    aa, bb, cc = a[bounded], b[bounded], c[bounded]
+    roots = (-bb + np.sqrt(bb**2 - 4.0 * aa * cc)) / (2.0 * aa)
+    return current + min(1.0, float(roots.min())) * move
+
+
 def replanned_swing(
     swing: SwingTrajectory,
     time_s: float,
@@ -399,7 +469,7 @@ def replanned_swing(
     (an earlier one, step timing adaptation), by default the planned one of ``swing``."""
     position, velocity = swing.horizontal(time_s)
     time_left = (swing.end_time_s if end_time_s is None else end_time_s) - time_s
-    arrival = max(time_left - settle_s, 0.5 * time_left)
+    arrival = replan_arrival_s(time_left, settle_s)
     coefficients = quintic_coefficients(
         position,
         velocity,
@@ -564,6 +634,16 @@ class StepAdjuster:
                     target,
                     left_over,
                 )
+        if params.max_replanned_swing_speed_m_s is not None:
+            target = speed_limited_target(
+                swing,
+                time_s,
+                current,
+                target,
+                params.swing_settle_s,
+                swing.end_time_s - earlier,
+                params.max_replanned_swing_speed_m_s,
+            )
         move = target - current
         if earlier == 0.0 and math.hypot(float(move[0]), float(move[1])) <= (
             params.min_target_change_m

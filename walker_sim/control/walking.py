@@ -66,10 +66,10 @@ class WalkingParams:
     zmp_margin_m: float = 0.0  # the desired ZMP is projected this far inside each sole's edges
     zmp_damping_per_s: float = 8.0
     zmp_stiffness_per_s2: float = 0.0  # K of eq. (9)'s shift (0: a pure integral, the default)
-    # While the measured CP is outside the controller's polygon, eq. (9) takes a measured ZMP
-    # between the applied (projected) ZMP and the law's own as on target, instead of driving it
-    # back to the projection (False: the paper's point target, always).
-    zmp_saturation_anti_windup: bool = False
+    # Per axis (x, y): while the measured CP is outside the controller's polygon, eq. (9) takes a
+    # measured ZMP between the applied (projected) ZMP and the law's own as on target, instead of
+    # driving it back to the projection (False: the paper's point target, always).
+    zmp_saturation_anti_windup: tuple[bool, bool] = (False, False)
     com_cost: float = 100.0
     foot_cost: float = 1000.0
     pelvis_cost: float = 10.0
@@ -168,6 +168,7 @@ class WalkingController:
         self._ik_ticks_left = 0
         self.ik_solves = 0
         self.gravity = GravityFeedforward(robot) if params.gravity_feedforward else None
+        self._anti_windup = params.zmp_saturation_anti_windup  # per axis; off after extra steps
         # Seconds spent this tick in: gait reference, CP law + projection + eq. (9), IK
         # kinematics, IK QP assembly + solve (filled only when `timed` is set).
         self.timed = False
@@ -277,15 +278,18 @@ class WalkingController:
         # Inner loop, eq. (9): the measured-to-desired ZMP error shifts the CoM reference.
         if est.zmp_valid:
             target = out.zmp_applied_xy_m
+            anti_windup = self._anti_windup
             if (
-                params.zmp_saturation_anti_windup
+                (anti_windup[0] or anti_windup[1])
                 and out.saturated
                 and not bool(polygon.contains(est.cp_xy_m))
             ):
                 # The CP is beyond the support: only a ZMP at its edge slows the fall.
                 wanted = self._eq9_wanted
                 wanted[0], wanted[1] = qx, qy  # the law's ZMP, after the load-share bound
-                target = saturation_target_xy_m(est.zmp_xy_m, target, wanted, self._eq9_target)
+                target = saturation_target_xy_m(
+                    est.zmp_xy_m, target, wanted, self._eq9_target, anti_windup
+                )
             shift = self.zmp_control.update(est.zmp_xy_m, target, est.total_force_z_n)
         else:
             shift = self.zmp_control.shift_xy_m
@@ -440,6 +444,9 @@ class WalkingController:
         if adjustment.kind == "extra":  # a new walk: its segments are numbered afresh
             self._polygon_key = (-1, -1)
             self._law_step_key = (-1, -1)
+            # Not in end-of-walk capture steps: there it turned 2 of the 10 shipped extra-steps
+            # walks into falls (docs/step_adjustment.md, "A speed limit on re-planned swings").
+            self._anti_windup = (False, False)
         self.plan = plan
         swings = {} if adjustment.swing is None else {adjustment.step_index: adjustment.swing}
         self.reference.replan(plan, swings)

@@ -15,19 +15,21 @@ support exchange (the reference ZMP jumps to the new foot, the measured one foll
 later) and the Walker fell in step 3 or 4 under every law; with D = 8 /s eCPS and eCPT walk.
 An axis whose law is open loop has no ZMP control either (pure playback of the plan).
 
-Also not in the paper, and off by default: a saturation anti-windup
-(:func:`saturation_target_xy_m`, ``controller.zmp_saturation_anti_windup``). The desired ZMP is
-the law's ZMP projected inside each sole's edges less the ZMP margin. When the law asks for more
-than the projection gives, a robot rolling on its toe has its measured ZMP at the sole's edge,
-beyond the projected one, and eq. (9) reads that as an error: it shifts the CoM reference
-towards the fall, to bring the ZMP back inside the margin, and winds up to its clamp. While
-the measured CP is outside the controller's polygon, where only a ZMP at the edge slows the
-fall, the option counts a measured ZMP between the projected ZMP and the law's own as on
-target (the conditional integration of control anti-windup). Traced on the 0.7-swing forward
-CPS push with stepping: the shift sat at its +0.1 m clamp for the last three steps, the CoM
-reference 10 cm ahead of the plan, and the robot fell in the final stand; with the option it
-walks. (Applied whenever the ZMP saturates, CP inside or not, it cost CPT walks, whose gain of
-about 5 saturates the ZMP on small errors: docs/step_adjustment.md.)
+Also not in the paper: a saturation anti-windup (:func:`saturation_target_xy_m`,
+``controller.zmp_saturation_anti_windup``; by default on with step adjustment, on each axis
+whose law is not CPT, and off with fixed footholds, so the paper's experiments keep eq. (9) as
+it is). The desired ZMP is the law's ZMP projected inside each sole's edges less the ZMP margin.
+When the law asks for more than the projection gives, a robot rolling on its toe has its
+measured ZMP at the sole's edge, beyond the projected one, and eq. (9) reads that as an error:
+it shifts the CoM reference towards the fall, to bring the ZMP back inside the margin, and winds
+up to its clamp. While the measured CP is outside the controller's polygon, where only a ZMP at
+the edge slows the fall, the option counts a measured ZMP between the projected ZMP and the
+law's own as on target (the conditional integration of control anti-windup). Traced on the
+0.7-swing forward CPS push with stepping: the shift sat at its +0.1 m clamp for the last three
+steps, the CoM reference 10 cm ahead of the plan, and the robot fell in the final stand; with
+the option it walks. (Applied whenever the ZMP saturates, CP inside or not, it cost CPT walks,
+whose gain of about 5 saturates the ZMP on small errors; on CPT walks with stepping it costs
+walks even in this form: docs/step_adjustment.md.)
 
 Also not in the paper, and off by default: a stiffness on the shift, ẍ_d = … − K x_d
 (``stiffness_per_s2``). Without it the shift is a pure integral of the ZMP error and keeps
@@ -52,6 +54,7 @@ def saturation_target_xy_m(
     zmp_applied_xy_m: NDArray[np.float64],
     zmp_wanted_xy_m: NDArray[np.float64],
     out: NDArray[np.float64],
+    axes: tuple[bool, bool] = (True, True),
 ) -> NDArray[np.float64]:
     """The desired ZMP of eq. (9) with the saturation anti-windup, written into `out` [m].
 
@@ -60,11 +63,16 @@ def saturation_target_xy_m(
     between the two is where the law wanted it, or nearer, and leaves no error to integrate; one
     beyond the law's is driven back to the law's, one on the inner side of the projection back
     to the projection, as without the option. Without a projection (applied = wanted) it is the
-    applied ZMP itself.
+    applied ZMP itself. On an axis whose entry of `axes` is False, the applied ZMP (no
+    anti-windup there).
     """
     np.minimum(zmp_applied_xy_m, zmp_wanted_xy_m, out=out)
     np.maximum(out, zmp_measured_xy_m, out=out)
-    return np.minimum(out, np.maximum(zmp_applied_xy_m, zmp_wanted_xy_m), out=out)
+    np.minimum(out, np.maximum(zmp_applied_xy_m, zmp_wanted_xy_m), out=out)
+    for axis in (0, 1):
+        if not axes[axis]:
+            out[axis] = zmp_applied_xy_m[axis]
+    return out
 
 
 class ZmpController:

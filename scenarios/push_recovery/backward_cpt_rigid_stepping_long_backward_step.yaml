@@ -3,8 +3,11 @@ description: >-
   swing of step 3, rigid ground, CPT on both axes: case h36 of the held-out set drawn with seed
   2035 (docs/step_adjustment.md, "A shorter backward step").
   With online step adjustment and the backward reach of before stop 25 (max_step_backward_m 0.35 m).
-  Measured here: it falls at 5.51 s. Step 3 is sent 0.22 m behind the stance foot and strikes
+  Measured before stop 32: it falls at 5.51 s. Step 3 is sent 0.22 m behind the stance foot and strikes
   the ground 0.25 m short of that, ahead of the stance foot.
+  Since stop 32 (re-planned swings held to 2 m/s, and with stepping the eq. (9) anti-windup
+  on every axis whose law is not CPT; docs/step_adjustment.md, "A speed limit on re-planned
+  swings") it walks and arrives, 0.041 m from its stop (the speed limit; CPT has no anti-windup).
 model: walker
 seed: 7
 gait:
@@ -27,4 +30,5 @@ pushes:
     start: {step: 3, phase: 0.572}
     body: pelvis
 expect:
-  fall: true
+  fall: false
+  arrived: true

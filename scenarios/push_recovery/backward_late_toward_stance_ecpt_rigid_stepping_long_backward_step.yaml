@@ -3,9 +3,12 @@ description: >-
   swing of step 5, rigid ground, eCPT on both axes: case h30 of the held-out set drawn with seed
   2034 (docs/step_adjustment.md, "A shorter backward step").
   With online step adjustment and the backward reach of before stop 25 (max_step_backward_m 0.35 m,
-  as far as forward). Measured here: it falls at 8.12 s. Step 5 lands 0.2 m behind the stance
+  as far as forward). Measured before stop 32: it falls at 8.12 s. Step 5 lands 0.2 m behind the stance
   foot; step 6 is sent 0.35 m behind it and 0.195 m outward, touches down at 8.03 s, 0.37 s
   early, and the robot falls 0.09 s later.
+  Since stop 32 (re-planned swings held to 2 m/s, and with stepping the eq. (9) anti-windup
+  on every axis whose law is not CPT; docs/step_adjustment.md, "A speed limit on re-planned
+  swings") it walks and stops 0.14 m off its plan.
 model: walker
 seed: 7
 gait:
@@ -28,4 +31,5 @@ pushes:
     start: {step: 5, phase: 0.374}
     body: pelvis
 expect:
-  fall: true
+  fall: false
+  arrived: false

@@ -2,13 +2,16 @@ description: >-
   Push of 159 N backward and to the left (-131.4, 89.9 N) for 0.143 s from 41 % of the swing
   of step 3, lawn, CPS on both axes: case h21 of the held-out set drawn with seed 2037
   (docs/step_adjustment.md, "A tilted swing foot").
-  With online step adjustment. Measured here: it falls at 6.29 s, which fixed footholds survive.
+  With online step adjustment. Measured before stop 32: it falls at 6.29 s, which fixed footholds survive.
   Step 3 is moved back and out over 0.25 s, to 0.145 m behind the stance foot at the width
   limit; with the body and the swing foot pitched back by 0.09 and 0.12 rad, its heel strikes
   the lawn at 4.70 s, 0.09 s before the planned touchdown, while the foot still moves back at
   about 1.5 m/s. It lands 0.22 m ahead of its target, bounces, carries nothing in the next
   double support, and the robot falls over the left foot in step 5. With tilt_clearance it
   arrives (the _tilt_clearance twin).
+  Since stop 32 (re-planned swings held to 2 m/s, and with stepping the eq. (9) anti-windup
+  on every axis whose law is not CPT; docs/step_adjustment.md, "A speed limit on re-planned
+  swings") it walks and arrives, 0.014 m from its stop, as the _tilt_clearance twin does.
 model: walker
 seed: 7
 gait:
@@ -31,4 +34,5 @@ pushes:
     start: {step: 3, phase: 0.413}
     body: pelvis
 expect:
-  fall: true
+  fall: false
+  arrived: true

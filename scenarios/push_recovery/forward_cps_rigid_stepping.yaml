@@ -1,5 +1,8 @@
 description: >-
-  Forward (+x) push of 40 N lasting 0.7 of the swing (0.59 s from 15 % of the swing of step 3), 23.6 N s, rigid ground, CPS on both axes, with online step adjustment. Measured here: it falls even with stepping.
+  Forward (+x) push of 40 N lasting 0.7 of the swing (0.59 s from 15 % of the swing of step 3), 23.6 N s, rigid ground, CPS on both axes, with online step adjustment. Measured before stop 32: it falls even with stepping.
+  Since stop 32 (re-planned swings held to 2 m/s, and with stepping the eq. (9) anti-windup
+  on every axis whose law is not CPT; docs/step_adjustment.md, "A speed limit on re-planned
+  swings") it walks and stops 0.053 m off its plan, as the _anti_windup twin does.
 model: walker
 seed: 7
 gait:
@@ -22,4 +25,5 @@ pushes:
     start: {step: 3, phase: 0.15}
     body: pelvis
 expect:
-  fall: true
+  fall: false
+  arrived: false

@@ -127,14 +127,17 @@ expect: {{fall: {str(fall).lower()}}}
 # forward so slowly that it is still on its feet when the 3 s final stand ends (it falls 6 ms
 # after the end when the stand is longer). The run must not call that a walk. That is without
 # the load share in the final stand (stop 20's behaviour, pinned here); with it the torso passes
-# its tilt limit 1 ms before the end.
+# its tilt limit 1 ms before the end. Also pinned: the stepping of before stop 32, without the
+# eq. (9) anti-windup and the swing speed limit (with them this walk does not fall).
 _SLOW_FALL = _last_step_push(
     "ecps",
     "{force_n: [50, 0, 0], duration_s: 0.59, start: {step: 6, phase: 0.15}, body: pelvis}",
     fall=True,
 ).replace(
-    "step_adjustment: {enabled: true}",
-    "step_adjustment: {enabled: true, final_stand_load_share: false}",
+    "  step_adjustment: {enabled: true}",
+    "  zmp_saturation_anti_windup: false\n"
+    "  step_adjustment: {enabled: true, max_replanned_swing_speed_m_s: null, "
+    "final_stand_load_share: false}",
 )
 
 

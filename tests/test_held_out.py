@@ -196,12 +196,19 @@ def test_tally_counts_saves_losses_and_missing_rows() -> None:
 
 
 @pytest.mark.slow
-def test_the_documented_loss_of_seed_2037(tmp_path: Path) -> None:
-    # The one walk of seeds 2037-2038 that fixed footholds keep and stepping loses (a late
-    # move of step 3 lands short; docs/step_adjustment.md). Fixing it changes this test.
+def test_the_swing_speed_limit_keeps_the_documented_loss_of_seed_2037(tmp_path: Path) -> None:
+    # Until stop 32 the one walk of seeds 2037-2038 that fixed footholds kept and stepping lost
+    # (a late move of step 3 lands short; docs/step_adjustment.md). The stop-32 defaults keep
+    # it; with their two settings undone it is lost again.
     push = draw_pushes(2037)[21]
-    summary = run_cases(held_out_cases([push]), tmp_path, SerialExecutor(), heatmaps=False)
+    summary = run_cases(held_out_cases([push]), tmp_path / "now", SerialExecutor(), heatmaps=False)
     assert (summary.ran, summary.failures) == (2, [])
+    result = tally([push], read_rows(summary.results_path))
+    assert (result.ankle_up, result.stepping_up, result.lost) == (1, 1, ())
+    before = held_out_cases(
+        [push], {"max_replanned_swing_speed_m_s": None}, {"zmp_saturation_anti_windup": False}
+    )
+    summary = run_cases(before, tmp_path / "before", SerialExecutor(), heatmaps=False)
     result = tally([push], read_rows(summary.results_path))
     assert (result.ankle_up, result.stepping_up, result.lost) == (1, 0, (push.name,))
 

@@ -578,14 +578,18 @@ def test_a_step_the_trailing_leg_can_follow_keeps_an_85_n_lateral_push() -> None
     with stepping: with steps up to 0.45 m wide the trailing leg runs out of reach in the next
     double support and the walk falls in the final stand; the 0.40 m default keeps it up. Both as
     measured when the width was chosen (stop 18), without the double support's load share of
-    stop 20; with it, the 0.45 m walk is kept too (docs/step_adjustment.md)."""
+    stop 20 and stop 32's swing speed limit and anti-windup; with the load share, the 0.45 m walk
+    is kept too (docs/step_adjustment.md)."""
     from walker_sim.analysis.push_recovery import PushCase, walker_survives
 
     nominal = (Path(__file__).parents[1] / "scenarios/walker/nominal_ecpt_rigid.yaml").read_text()
 
     def with_settings(settings: str) -> str:
         text = nominal.replace(
-            "controller:\n", f"controller:\n  step_adjustment: {{{settings}}}\n", 1
+            "controller:\n",
+            "controller:\n  zmp_saturation_anti_windup: false\n"
+            f"  step_adjustment: {{max_replanned_swing_speed_m_s: null, {settings}}}\n",
+            1,
         )
         assert text != nominal
         return text

@@ -167,9 +167,10 @@ def test_the_slow_fall_with_the_final_stand_load_share_falls_by_its_tilt() -> No
 
 
 # A seeded random push (158 N, 0.1 s) at mid swing of the last step, CPT, stepping on: the last
-# step lands wide and the robot rocks on its feet through the final stand, its CP between them
-# (from foot to foot until about 10.3 s since the final-stand load share, fore and aft after
-# that; from foot to foot to the end before it). Rocking is not falling.
+# step lands wide and the robot rocks from foot to foot in the final stand (from 8.36 s), its CP
+# between them. Rocking is not falling. (Until stop 33 it rocked until about 10.3 s; since a foot
+# that lands early after a re-plan is taken as landed, it comes to rest by 8.9 s, after three
+# lift-offs, right, left, right.)
 _ROCKING = _last_step_push(
     "cpt",
     "{force_n: [158, 0, 0], duration_s: 0.1, start: {step: 6, phase: 0.5}, body: pelvis,\n"
@@ -182,6 +183,7 @@ _ROCKING = _last_step_push(
 def test_a_walk_that_rocks_on_its_feet_is_not_a_fall() -> None:
     scenario = parse_scenario(_ROCKING, "rocking.yaml", "rocking")
     outcome, _ = run_scenario(LoadedScenario(scenario, None, _ROCKING), None)
-    liftoffs = [e for e in outcome.events if "liftoff" in e and float(e.split()[0]) > 9.0]
-    assert len(liftoffs) >= 3  # still rocking in the final stand (from 8.37 s)
+    liftoffs = [e for e in outcome.events if "liftoff" in e and float(e.split()[0]) > 8.36]
+    assert len(liftoffs) >= 3  # rocking in the final stand (from 8.36 s)
+    assert {"left foot" in e for e in liftoffs} == {True, False}  # from foot to foot
     assert not outcome.fell, outcome.fall_reason

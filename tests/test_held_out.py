@@ -196,10 +196,12 @@ def test_tally_counts_saves_losses_and_missing_rows() -> None:
 
 
 @pytest.mark.slow
-def test_the_swing_speed_limit_keeps_the_documented_loss_of_seed_2037(tmp_path: Path) -> None:
+def test_the_documented_loss_of_seed_2037_is_kept(tmp_path: Path) -> None:
     # Until stop 32 the one walk of seeds 2037-2038 that fixed footholds kept and stepping lost
-    # (a late move of step 3 lands short; docs/step_adjustment.md). The stop-32 defaults keep
-    # it; with their two settings undone it is lost again.
+    # (a late move of step 3 strikes the lawn with its heel, early; docs/step_adjustment.md).
+    # The stop-32 defaults keep it. Since stop 33, when a foot that lands early after a re-plan
+    # is taken as landed, the stepping of before stop 32 (no swing speed limit, no anti-windup)
+    # keeps it too: the bug was what lost it.
     push = draw_pushes(2037)[21]
     summary = run_cases(held_out_cases([push]), tmp_path / "now", SerialExecutor(), heatmaps=False)
     assert (summary.ran, summary.failures) == (2, [])
@@ -210,7 +212,7 @@ def test_the_swing_speed_limit_keeps_the_documented_loss_of_seed_2037(tmp_path: 
     )
     summary = run_cases(before, tmp_path / "before", SerialExecutor(), heatmaps=False)
     result = tally([push], read_rows(summary.results_path))
-    assert (result.ankle_up, result.stepping_up, result.lost) == (1, 0, (push.name,))
+    assert (result.ankle_up, result.stepping_up, result.lost) == (1, 1, ())
 
 
 @pytest.mark.slow

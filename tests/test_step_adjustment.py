@@ -253,6 +253,44 @@ def test_a_push_beyond_reach_lands_earlier_and_leaves_less_to_the_next_step(
         assert left > params.retime_residual_m
 
 
+def test_a_foot_loaded_late_in_a_replanned_swing_has_landed_early() -> None:
+    """The second half of the swing is the whole swing's, from its lift-off: a re-planned swing
+    starts at its re-plan, and a foot on the ground after a late re-plan was read as not landed,
+    so the next predictions dragged it along the ground (held-out push 12 of seed 2054: CPS on
+    the lawn bounced on the foot and fell in the final stand)."""
+    kwargs, _, swing, landing, _ = _retiming_case()
+    adjuster = StepAdjuster(StepAdjustmentParams(adapt_timing=False), OMEGA)
+    # Loaded at lift-off (first half of the swing): not a landing, and no prediction either.
+    lift_off = {**kwargs, "time_s": swing.start_time_s + 0.05, "swing_foot_force_z_n": 200.0}
+    assert adjuster.update(**lift_off) is None
+    predicted = adjuster.update(**kwargs)  # 0.35 s before touchdown, of a 0.84 s swing
+    assert predicted is not None and predicted.kind == "predicted"
+    replanned_swing_ = predicted.swing
+    assert replanned_swing_ is not None and replanned_swing_.duration_s == pytest.approx(0.35)
+    # 0.2 s before touchdown: in the last quarter of the swing, though in the first half of the
+    # re-planned one. The foot is down 6 cm short of where the re-planned swing takes it.
+    t = kwargs["time_s"] + 0.15
+    foot = np.array(replanned_swing_.horizontal(t)[0][0:2]) - np.array([0.06, 0.0])
+    landed = adjuster.update(
+        **{
+            **kwargs,
+            "time_s": t,
+            "plan": predicted.plan,
+            "swing": replanned_swing_,
+            "swing_foot_xy_m": foot,
+            "swing_foot_force_z_n": 200.0,
+        }
+    )
+    assert landed is not None and landed.kind == "landed"
+    assert np.allclose(landed.plan.footholds[3].position_xy_m, foot)
+    assert landed.swing is not None
+    assert np.allclose(landed.swing.horizontal(landed.swing.end_time_s)[0][0:2], foot)
+    assert landing.position_xy_m != landed.plan.footholds[3].position_xy_m
+    # Once landed, the step is no longer adjusted, even if the foot bounces off the ground.
+    bounced = {**kwargs, "time_s": t + 0.02, "plan": landed.plan, "swing": landed.swing}
+    assert adjuster.update(**{**bounced, "swing_foot_xy_m": foot}) is None
+
+
 def test_reach_clamp_never_crosses_the_legs_and_limits_the_step() -> None:
     params = StepAdjustmentParams()
     stance = Foothold("right", (0.5, -0.1), 0.0)

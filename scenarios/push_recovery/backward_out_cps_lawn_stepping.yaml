@@ -11,7 +11,8 @@ description: >-
   arrives (the _tilt_clearance twin).
   Since stop 32 (re-planned swings held to 2 m/s, and with stepping the eq. (9) anti-windup
   on every axis whose law is not CPT; docs/step_adjustment.md, "A speed limit on re-planned
-  swings") it walks and arrives, 0.014 m from its stop, as the _tilt_clearance twin does.
+  swings") it walks and arrives, as the _tilt_clearance twin does (0.011 m from its stop at
+  stop 33).
 model: walker
 seed: 7
 gait:

@@ -1,5 +1,5 @@
 description: >-
-  Lateral (-y, toward the stance right foot) push of 0.35 x body weight (158 N) for 0.1 s at 50 % of the swing of step 3, rigid ground, CPS on both axes, with online step adjustment. Measured here: it falls at 5.70 s (with fixed footholds at 5.64 s). Of the 48 pushes toward the stance foot in sweeps/walker_lateral_sides.yaml (steps 2-5, early to late in the swing, each law) 42 fall with stepping and 47 with fixed footholds: the swing foot may not cross in front of the stance foot (the width limits). The same push toward the swinging foot, lateral_cps_rigid_stepping.yaml, walks. docs/step_adjustment.md, "Lateral pushes on both sides".
+  Lateral (-y, toward the stance right foot) push of 0.35 x body weight (158 N) for 0.1 s at 50 % of the swing of step 3, rigid ground, CPS on both axes, with online step adjustment. Measured at stop 33: it falls at 5.65 s (with fixed footholds at 5.64 s). Of the 48 pushes toward the stance foot in sweeps/walker_lateral_sides.yaml (steps 2-5, early to late in the swing, each law) 41 fall with stepping and 47 with fixed footholds (stop 33): the swing foot may not cross in front of the stance foot (the width limits). The same push toward the swinging foot, lateral_cps_rigid_stepping.yaml, walks. docs/step_adjustment.md, "Lateral pushes on both sides".
 model: walker
 seed: 7
 gait:

@@ -546,7 +546,6 @@ class StepAdjuster:
         self._active = False
         self._original_landing = np.zeros(2)
         self._planned_duration_s = 0.0  # the current step's duration before any retiming
-        self._swing_start_s = 0.0  # when the current step's swing began (before any re-plan)
         self._last_replan_s = -math.inf
         self._moved: set[int] = set()  # footholds moved by a prediction
         self._landed: set[int] = set()  # footholds whose touchdown has been checked
@@ -586,12 +585,12 @@ class StepAdjuster:
             self._active = False
             self._original_landing = current.copy()
             self._planned_duration_s = plan.segments[step_index].duration_s
-            self._swing_start_s = swing.start_time_s
         time_left = swing.end_time_s - time_s
         loaded = swing_foot_force_z_n > params.contact_force_n
-        # The half of the whole swing, from its lift-off: a re-planned swing starts at its
-        # re-plan, and half of what is left of it is not the second half of the swing.
-        if loaded and time_left < 0.5 * (swing.end_time_s - self._swing_start_s):
+        # The half of the whole swing, from its lift-off (`bump_start_s`, which re-planned swings
+        # keep): a re-planned swing starts at its re-plan, and half of what is left of it is not
+        # the second half of the swing.
+        if loaded and time_left < 0.5 * (swing.end_time_s - swing.bump_start_s):
             return self.touchdown(time_s, plan, landing_index, swing_foot_xy_m, swing)
         if not params.predict:
             return None

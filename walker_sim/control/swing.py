@@ -47,7 +47,7 @@ class SwingTrajectory:
     coefficients: NDArray[np.float64]  # (6, 3): rows are t^0..t^5, columns x, y, yaw
     height_m: float
     ground_z_m: float
-    bump_start_s: float  # the vertical bump runs from here to the end of the swing
+    bump_start_s: float  # lift-off: the vertical bump runs from here (re-plans keep it)
 
     @staticmethod
     def plan(

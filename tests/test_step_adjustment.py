@@ -291,6 +291,54 @@ def test_a_foot_loaded_late_in_a_replanned_swing_has_landed_early() -> None:
     assert adjuster.update(**{**bounced, "swing_foot_xy_m": foot}) is None
 
 
+def _landed_after_a_prediction(params: StepAdjustmentParams) -> tuple[Any, np.ndarray, float]:
+    """A step moved by a prediction whose foot is down 0.15 s later, 6 cm short of the re-planned
+    swing's reference: (the landing adjustment, the foot, its time)."""
+    kwargs, _, _, _, _ = _retiming_case()
+    adjuster = StepAdjuster(params, OMEGA)
+    predicted = adjuster.update(**kwargs)
+    assert predicted is not None and predicted.swing is not None
+    t = kwargs["time_s"] + 0.15
+    foot = np.array(predicted.swing.horizontal(t)[0][0:2]) - np.array([0.06, 0.0])
+    landed = adjuster.update(
+        **{
+            **kwargs,
+            "time_s": t,
+            "plan": predicted.plan,
+            "swing": predicted.swing,
+            "swing_foot_xy_m": foot,
+            "swing_foot_force_z_n": 200.0,
+        }
+    )
+    assert landed is not None and landed.kind == "landed" and landed.swing is not None
+    return landed, foot, t
+
+
+def test_a_foot_down_early_is_held_where_it_stands() -> None:
+    """What is left of the swing of a foot that is down holds it there, on the ground and at rest.
+    Re-planned to the landing like a swing in the air, its reference rose back to the clearance
+    and came down again in what was left (held-out push 34 of seed 2057, CPT on rigid ground: up
+    to 3 cm and down at 2.7 m/s in the last 37 ms, and the walk fell 5 s later;
+    ``push_recovery/mild_backward_toward_stance_cpt_rigid_stepping``)."""
+    landed, foot, t = _landed_after_a_prediction(
+        StepAdjustmentParams(adapt_timing=False, hold_landed_foot=True)
+    )
+    swing = landed.swing
+    assert swing is not None and swing.end_time_s > t + 0.1
+    yaw = landed.plan.footholds[3].yaw_rad
+    for tau in np.linspace(t, swing.end_time_s, 9):
+        position, velocity = swing.horizontal(float(tau))
+        assert np.allclose(position, [*foot, yaw])
+        assert np.allclose(velocity, 0.0)
+        assert swing.height(float(tau)) == (swing.ground_z_m, 0.0)
+        assert swing.height_acceleration(float(tau)) == 0.0
+    # Without the option (the default): re-planned up to 60 % of the swing height.
+    old, _, _ = _landed_after_a_prediction(StepAdjustmentParams(adapt_timing=False))
+    assert old.swing is not None
+    peak = max(old.swing.height(float(tau))[0] for tau in np.linspace(t, old.swing.end_time_s, 41))
+    assert peak - old.swing.ground_z_m >= 0.6 * old.swing.height_m - 1e-9
+
+
 def test_reach_clamp_never_crosses_the_legs_and_limits_the_step() -> None:
     params = StepAdjustmentParams()
     stance = Foothold("right", (0.5, -0.1), 0.0)
@@ -520,6 +568,21 @@ def test_scenario_defaults_are_the_adjusters_defaults() -> None:
 
     from_config = step_adjustment_params(StepAdjustmentConfig(enabled=True))
     assert from_config == StepAdjustmentParams()
+
+
+def test_hold_landed_foot_acts_only_with_step_adjustment() -> None:
+    """A step adjustment setting: fixed footholds (touchdown re-anchoring alone) keep the
+    re-planned rest of the swing, so that a base scenario with the option set compares like with
+    like (push-table, sweeps)."""
+    from walker_sim.control.scenario_run import step_adjustment_params
+    from walker_sim.scenario import StepAdjustmentConfig
+
+    assert not StepAdjustmentConfig().hold_landed_foot
+    for enabled in (True, False):
+        config = StepAdjustmentConfig(enabled=enabled, hold_landed_foot=True)
+        params = step_adjustment_params(config, touchdown_replan_m=0.03)
+        assert params is not None and params.predict == enabled
+        assert params.hold_landed_foot == enabled
 
 
 def test_swing_accelerations_match_finite_differences() -> None:

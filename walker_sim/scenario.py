@@ -142,6 +142,14 @@ class StepAdjustmentConfig(StrictModel):
     struck the lawn while the foot still moved back (docs/step_adjustment.md, "A tilted swing
     foot"). Off by default: on the held-out pushes it keeps 2 walks that stepping lost and loses
     1 other, and it moves results of the push-recovery scenarios both ways."""
+    hold_landed_foot: bool = False
+    """A foot that is down early (it carries 30 N in the second half of its swing) is held where
+    it stands, on the ground and at rest, for the rest of its swing, instead of that rest being
+    re-planned to its landing point like a swing in the air (up to 60 % of the swing height and
+    down again in what is left). Only with `enabled` (fixed footholds, whose landings
+    touchdown_replan_m re-anchors, keep that re-plan). Off by default: on the held-out pushes it
+    moves about as many walks up as down (docs/step_adjustment.md, "A foot held where it lands
+    early")."""
     adapt_timing: bool = True
     """Also land earlier than planned when the reach limits leave the landing point more than
     2 cm short of where the CP asks for it (step timing adaptation; false: the plan's timing)."""

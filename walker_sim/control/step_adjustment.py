@@ -139,6 +139,10 @@ class StepAdjustmentParams:
     # the clearance grows by how far the measured tilt of the swing sole drops that corner.
     tilt_clearance: bool = False
     landed_swing_settle_s: float = 0.10  # the same, for a swing re-planned to where a foot landed
+    # A foot down early (loaded in the second half of its swing) is held where it stands, on the
+    # ground, for the rest of its swing; False: that rest is re-planned to its landing point like
+    # a swing in the air (up to the clearance and down again).
+    hold_landed_foot: bool = False
     adapt_timing: bool = True  # also land earlier when the reach limits leave the CP unabsorbed
     min_retimed_time_left_s: float = 0.20  # an earlier touchdown leaves at least this much swing
     max_swing_speed_m_s: float = 1.0  # ... and at most this mean speed to the landing point
@@ -503,6 +507,23 @@ def replanned_swing(
     )
 
 
+def held_swing(swing: SwingTrajectory, time_s: float, xy_yaw: NDArray[np.float64]) -> AdjustedSwing:
+    """What is left of ``swing`` from ``time_s`` for a foot already down: at rest at
+    ``xy_yaw`` on the ground until the planned touchdown."""
+    coefficients = np.zeros((6, 3))
+    coefficients[0] = np.asarray(xy_yaw, dtype=float)
+    return AdjustedSwing(
+        start_time_s=time_s,
+        duration_s=swing.end_time_s - time_s,
+        coefficients=coefficients,
+        height_m=swing.height_m,
+        ground_z_m=swing.ground_z_m,
+        bump_start_s=swing.bump_start_s,
+        arrival_s=0.0,
+        vertical_coefficients=np.zeros((6, 2)),
+    )
+
+
 @dataclass(frozen=True)
 class Adjustment:
     """A re-planned walk: the new plan, the current step's new swing and what moved.
@@ -769,8 +790,9 @@ class StepAdjuster:
         next step): if the foot was sent elsewhere by a prediction, or it stands more than the
         dead band from its foothold, that foothold and all later ones move to where it is, so that
         the stance foot is held where it stands. ``swing``: the swing still under way, re-planned to
-        end at the foot. A foot carrying no more than ``contact_force_n`` is not down yet (a late
-        foot, read mid-air): nothing happens until it is."""
+        end at the foot (with ``hold_landed_foot``, held at it). A foot carrying no more than
+        ``contact_force_n`` is not down yet (a late foot, read mid-air): nothing happens until
+        it is."""
         if foothold_index in self._landed or foothold_index >= len(plan.footholds):
             return None
         if foot_force_z_n <= self.params.contact_force_n:
@@ -790,12 +812,11 @@ class StepAdjuster:
         time_left = 0.0
         if swing is not None and swing.end_time_s > time_s:
             time_left = swing.end_time_s - time_s
-            new_swing = replanned_swing(
-                swing,
-                time_s,
-                np.array([*landing.position_xy_m, landing.yaw_rad]),
-                self.params.landed_swing_settle_s,
-            )
+            end = np.array([*landing.position_xy_m, landing.yaw_rad])
+            if self.params.hold_landed_foot:
+                new_swing = held_swing(swing, time_s, end)
+            else:
+                new_swing = replanned_swing(swing, time_s, end, self.params.landed_swing_settle_s)
         return self._record(
             "landed",
             time_s,

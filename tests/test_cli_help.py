@@ -26,7 +26,7 @@ def _help(*command: str) -> str:
 
 def test_held_out_names_the_seed_sets_the_docs_use() -> None:
     text = _help("held-out")
-    assert "docs/step_adjustment.md uses 2026-2027 and 2031-2058" in text
+    assert "docs/step_adjustment.md uses 2026-2027 and 2031-2062" in text
     docs = (REPO / "docs" / "step_adjustment.md").read_text()
     for seed in [2026, 2027, *range(2031, 2055)]:
         assert re.search(rf"\b{seed}\b", docs), seed

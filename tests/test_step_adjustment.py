@@ -253,51 +253,17 @@ def test_a_push_beyond_reach_lands_earlier_and_leaves_less_to_the_next_step(
         assert left > params.retime_residual_m
 
 
-def test_a_foot_loaded_late_in_a_replanned_swing_has_landed_early() -> None:
-    """The second half of the swing is the whole swing's, from its lift-off: a re-planned swing
-    starts at its re-plan, and a foot on the ground after a late re-plan was read as not landed,
-    so the next predictions dragged it along the ground (held-out push 12 of seed 2054: CPS on
-    the lawn bounced on the foot and fell in the final stand)."""
-    kwargs, _, swing, landing, _ = _retiming_case()
-    adjuster = StepAdjuster(StepAdjustmentParams(adapt_timing=False), OMEGA)
-    # Loaded at lift-off (first half of the swing): not a landing, and no prediction either.
-    lift_off = {**kwargs, "time_s": swing.start_time_s + 0.05, "swing_foot_force_z_n": 200.0}
-    assert adjuster.update(**lift_off) is None
-    predicted = adjuster.update(**kwargs)  # 0.35 s before touchdown, of a 0.84 s swing
-    assert predicted is not None and predicted.kind == "predicted"
-    replanned_swing_ = predicted.swing
-    assert replanned_swing_ is not None and replanned_swing_.duration_s == pytest.approx(0.35)
-    # 0.2 s before touchdown: in the last quarter of the swing, though in the first half of the
-    # re-planned one. The foot is down 6 cm short of where the re-planned swing takes it.
-    t = kwargs["time_s"] + 0.15
-    foot = np.array(replanned_swing_.horizontal(t)[0][0:2]) - np.array([0.06, 0.0])
-    landed = adjuster.update(
-        **{
-            **kwargs,
-            "time_s": t,
-            "plan": predicted.plan,
-            "swing": replanned_swing_,
-            "swing_foot_xy_m": foot,
-            "swing_foot_force_z_n": 200.0,
-        }
-    )
-    assert landed is not None and landed.kind == "landed"
-    assert np.allclose(landed.plan.footholds[3].position_xy_m, foot)
-    assert landed.swing is not None
-    assert np.allclose(landed.swing.horizontal(landed.swing.end_time_s)[0][0:2], foot)
-    assert landing.position_xy_m != landed.plan.footholds[3].position_xy_m
-    # Once landed, the step is no longer adjusted, even if the foot bounces off the ground.
-    bounced = {**kwargs, "time_s": t + 0.02, "plan": landed.plan, "swing": landed.swing}
-    assert adjuster.update(**{**bounced, "swing_foot_xy_m": foot}) is None
-
-
-def _landed_after_a_prediction(params: StepAdjustmentParams) -> tuple[Any, np.ndarray, float]:
-    """A step moved by a prediction whose foot is down 0.15 s later, 6 cm short of the re-planned
-    swing's reference: (the landing adjustment, the foot, its time)."""
+def _landed_after_a_prediction(
+    params: StepAdjustmentParams,
+) -> tuple[StepAdjuster, dict[str, Any], Adjustment, Adjustment, np.ndarray, float]:
+    """A step moved by a prediction 0.35 s before its touchdown (of a 0.84 s swing) whose foot is
+    down 0.15 s later, 6 cm short of the re-planned swing's reference: (the adjuster, the
+    prediction's arguments, the prediction, the landing, the foot, its time)."""
     kwargs, _, _, _, _ = _retiming_case()
     adjuster = StepAdjuster(params, OMEGA)
     predicted = adjuster.update(**kwargs)
-    assert predicted is not None and predicted.swing is not None
+    assert predicted is not None and predicted.kind == "predicted"
+    assert predicted.swing is not None
     t = kwargs["time_s"] + 0.15
     foot = np.array(predicted.swing.horizontal(t)[0][0:2]) - np.array([0.06, 0.0])
     landed = adjuster.update(
@@ -311,7 +277,31 @@ def _landed_after_a_prediction(params: StepAdjustmentParams) -> tuple[Any, np.nd
         }
     )
     assert landed is not None and landed.kind == "landed" and landed.swing is not None
-    return landed, foot, t
+    return adjuster, kwargs, predicted, landed, foot, t
+
+
+def test_a_foot_loaded_late_in_a_replanned_swing_has_landed_early() -> None:
+    """The second half of the swing is the whole swing's, from its lift-off: a re-planned swing
+    starts at its re-plan, and a foot on the ground after a late re-plan was read as not landed,
+    so the next predictions dragged it along the ground (held-out push 12 of seed 2054: CPS on
+    the lawn bounced on the foot and fell in the final stand)."""
+    kwargs, _, swing, landing, _ = _retiming_case()
+    # Loaded at lift-off (first half of the swing): not a landing, and no prediction either.
+    lift_off = {**kwargs, "time_s": swing.start_time_s + 0.05, "swing_foot_force_z_n": 200.0}
+    assert StepAdjuster(StepAdjustmentParams(adapt_timing=False), OMEGA).update(**lift_off) is None
+    # The landing 0.2 s before touchdown is in the last quarter of the swing, though in the first
+    # half of the re-planned one.
+    adjuster, kwargs, predicted, landed, foot, t = _landed_after_a_prediction(
+        StepAdjustmentParams(adapt_timing=False)
+    )
+    assert predicted.swing is not None and predicted.swing.duration_s == pytest.approx(0.35)
+    assert np.allclose(landed.plan.footholds[3].position_xy_m, foot)
+    assert landed.swing is not None
+    assert np.allclose(landed.swing.horizontal(landed.swing.end_time_s)[0][0:2], foot)
+    assert landing.position_xy_m != landed.plan.footholds[3].position_xy_m
+    # Once landed, the step is no longer adjusted, even if the foot bounces off the ground.
+    bounced = {**kwargs, "time_s": t + 0.02, "plan": landed.plan, "swing": landed.swing}
+    assert adjuster.update(**{**bounced, "swing_foot_xy_m": foot}) is None
 
 
 def test_a_foot_down_early_is_held_where_it_stands() -> None:
@@ -320,7 +310,7 @@ def test_a_foot_down_early_is_held_where_it_stands() -> None:
     and came down again in what was left (held-out push 34 of seed 2057, CPT on rigid ground: up
     to 3 cm and down at 2.7 m/s in the last 37 ms, and the walk fell 5 s later;
     ``push_recovery/mild_backward_toward_stance_cpt_rigid_stepping``)."""
-    landed, foot, t = _landed_after_a_prediction(
+    _, _, _, landed, foot, t = _landed_after_a_prediction(
         StepAdjustmentParams(adapt_timing=False, hold_landed_foot=True)
     )
     swing = landed.swing
@@ -333,7 +323,7 @@ def test_a_foot_down_early_is_held_where_it_stands() -> None:
         assert swing.height(float(tau)) == (swing.ground_z_m, 0.0)
         assert swing.height_acceleration(float(tau)) == 0.0
     # Without the option (the default): re-planned up to 60 % of the swing height.
-    old, _, _ = _landed_after_a_prediction(StepAdjustmentParams(adapt_timing=False))
+    *_, old, _, _ = _landed_after_a_prediction(StepAdjustmentParams(adapt_timing=False))
     assert old.swing is not None
     peak = max(old.swing.height(float(tau))[0] for tau in np.linspace(t, old.swing.end_time_s, 41))
     assert peak - old.swing.ground_z_m >= 0.6 * old.swing.height_m - 1e-9

@@ -11,6 +11,7 @@ from typer.testing import CliRunner
 
 from walker_sim.analysis.held_out import (
     GAIT,
+    GAIT_PARAMS,
     HeldOutPush,
     draw_pushes,
     held_out_cases,
@@ -187,12 +188,40 @@ def test_tally_counts_saves_losses_and_missing_rows() -> None:
     assert "| rigid | 3 | 2 (1) | 2 (1) | 1 | 1 |" in text
     assert "| lawn | 1 | 0 (0) | 0 (0) | 0 | 0 |" in text
     assert "| CPT |" not in text  # a law that was not drawn
+    assert "| forward | 3 | 2 (1) | 2 (1) | 1 | 1 |" in text  # and by direction
+    assert "| toward the swinging foot | 1 | 0 (0) | 0 (0) | 0 | 0 |" in text  # step 3, +y
+    assert "| backward |" not in text
     saved, lost = text.index("kept with stepping:"), text.index("lost with stepping:")
     assert text.index("- 1_h00_cps_rigid: CPS, rigid") > saved  # the saves are listed too
     assert text.index("- 1_h00_cps_rigid: CPS, rigid") < lost
     assert "- 1_h01_cps_rigid: CPS, rigid, (50, 0) N for 0.2 s from phase 0.5 of step 3" in text
     assert text.index("- 1_h01_cps_rigid") > lost
     assert "- 1_h03_cps_rigid" in text
+
+
+def test_a_push_is_classed_by_its_direction_relative_to_the_swinging_foot() -> None:
+    from walker_sim.core.footsteps import plan_footsteps
+
+    assert {key: getattr(GAIT_PARAMS, key) for key in GAIT} == dict(GAIT)
+    plan = plan_footsteps(GAIT_PARAMS)
+    for step in range(2, 6):
+        segment = plan.step_segment(step)
+        assert segment.swing_from_foothold is not None
+        left_swings = plan.footholds[segment.swing_from_foothold].side == "left"
+
+        def direction(fx: float, fy: float, step: int = step) -> str:
+            return HeldOutPush(1, 0, "cps", "rigid", (fx, fy), 0.2, step, 0.5).direction_class
+
+        swing_y = 60.0 if left_swings else -60.0
+        assert direction(0.0, swing_y) == "toward the swinging foot"
+        assert direction(0.0, -swing_y) == "toward the stance foot"
+        assert direction(60.0, 0.5 * swing_y) == "forward"
+        assert direction(60.0, 60.0) == direction(60.0, -60.0) == "forward"  # 45° is forward
+        assert direction(-60.0, 59.0) == direction(-60.0, -59.0) == "backward"
+    # Traced in its log: the left foot swings in step 5, and the push points to the right.
+    h24 = draw_pushes(2062)[24]
+    assert (h24.step, h24.force_xy_n) == (5, (-99.4, -105.5))
+    assert h24.direction_class == "toward the stance foot"
 
 
 @pytest.mark.slow

@@ -34,6 +34,7 @@ from ruamel.yaml import YAML
 from ruamel.yaml.error import YAMLError
 
 from walker_sim.core.capture_point import LAW_NAMES
+from walker_sim.core.footsteps import GaitParams, default_footholds
 from walker_sim.errors import InputError
 from walker_sim.scenario import (
     ControllerConfig,
@@ -64,6 +65,30 @@ GAIT: Mapping[str, float | int] = {
 }
 
 
+#: The push's direction in the walk (:attr:`HeldOutPush.direction_class`), in table order.
+DIRECTION_CLASSES = (
+    "forward",
+    "toward the swinging foot",
+    "backward",
+    "toward the stance foot",
+)
+#: GAIT as the footstep planner's parameters.
+GAIT_PARAMS = GaitParams(
+    steps=int(GAIT["steps"]),
+    step_length_m=float(GAIT["step_length_m"]),
+    step_width_m=float(GAIT["step_width_m"]),
+    step_period_s=float(GAIT["step_period_s"]),
+    double_support_s=float(GAIT["double_support_s"]),
+    initial_double_support_s=float(GAIT["initial_double_support_s"]),
+    final_stand_s=float(GAIT["final_stand_s"]),
+)
+#: The foot that swings in each step of GAIT, from step 1 (step i swings the foot of foothold
+#: i − 1 of the plan).
+_SWING_SIDES = tuple(
+    foothold.side for foothold in default_footholds(GAIT_PARAMS)[: GAIT_PARAMS.steps]
+)
+
+
 @dataclass(frozen=True)
 class HeldOutPush:
     """One drawn push: `index` within its seed's set."""
@@ -84,6 +109,20 @@ class HeldOutPush:
     @property
     def direction_deg(self) -> float:
         return math.degrees(math.atan2(self.force_xy_n[1], self.force_xy_n[0]))
+
+    @property
+    def direction_class(self) -> str:
+        """Where the push points in the walk, by 90° sectors centred on forward, on the
+        swinging foot's side (the +y side in the steps that swing the left foot), backward and
+        on the stance foot's side: one of :data:`DIRECTION_CLASSES`."""
+        swing_side = _SWING_SIDES[self.step - 1]
+        toward_swing_y = self.force_xy_n[1] if swing_side == "left" else -self.force_xy_n[1]
+        angle_deg = math.degrees(math.atan2(toward_swing_y, self.force_xy_n[0]))
+        if abs(angle_deg) <= 45.0:
+            return DIRECTION_CLASSES[0]
+        if abs(angle_deg) >= 135.0:
+            return DIRECTION_CLASSES[2]
+        return DIRECTION_CLASSES[1] if angle_deg > 0.0 else DIRECTION_CLASSES[3]
 
     @property
     def name(self) -> str:
@@ -325,14 +364,19 @@ def tally(
 
 
 def _breakdown_table(pushes: Sequence[HeldOutPush], rows: Sequence[Mapping[str, str]]) -> list[str]:
-    """All seeds together, by law and by ground (the laws and grounds that were drawn)."""
+    """All seeds together, by law, by ground and by the push's direction in the walk (the
+    classes that were drawn)."""
     lines = [
-        "| law or ground | pushes | fixed footholds: up (arrive) | stepping: up (arrive) "
-        "| saved | lost |",
+        "| law, ground or push direction | pushes | fixed footholds: up (arrive) "
+        "| stepping: up (arrive) | saved | lost |",
         "|---|---|---|---|---|---|",
     ]
     groups = [(LAW_NAMES[law], [p for p in pushes if p.law == law]) for law in LAWS]
     groups += [(ground, [p for p in pushes if p.ground == ground]) for ground in GROUNDS]
+    groups += [
+        (direction, [p for p in pushes if p.direction_class == direction])
+        for direction in DIRECTION_CLASSES
+    ]
     for label, mine in groups:
         if not mine:
             continue
@@ -346,8 +390,8 @@ def _breakdown_table(pushes: Sequence[HeldOutPush], rows: Sequence[Mapping[str, 
 
 
 def summary_markdown(pushes: Sequence[HeldOutPush], rows: Sequence[Mapping[str, str]]) -> str:
-    """A table per seed and in all, and one by law and by ground: walks that stay up (of them,
-    arrive), saves and losses."""
+    """A table per seed and in all, and one by law, by ground and by push direction: walks
+    that stay up (of them, arrive), saves and losses."""
     seeds = sorted({p.seed for p in pushes})
     tallies = [tally(pushes, rows, s) for s in seeds]
     if len(seeds) > 1:

@@ -344,40 +344,6 @@ def test_reach_clamp_never_crosses_the_legs_and_limits_the_step() -> None:
     assert point == pytest.approx([params.min_step_width_m, 0.0])
 
 
-def test_dead_band_after_limits_skips_only_moves_the_limits_cut_to_the_dead_band() -> None:
-    """Toward the stance foot the width limit (the legs never cross) leaves a landing 2 cm
-    inward of its plan, within the 4 cm dead band: by default the step is still adjusted (and its
-    swing re-planned), with the option it is not. A move that the limits leave beyond the dead
-    band is made either way, to the same point."""
-    plan, support, swing = _step_2_swing()
-    p_ref = np.array(plan.footholds[2].position_xy_m)  # the left stance foot
-    cp_ref = p_ref + np.array([0.05, -0.03])
-    t = 3.6
-    foot = np.array(swing.horizontal(t)[0][0:2])
-    planned = np.array(plan.footholds[3].position_xy_m)
-    option = StepAdjustmentParams(dead_band_after_limits=True)
-    assert not StepAdjustmentParams().dead_band_after_limits
-
-    def adjust(params: StepAdjustmentParams, cp_error: list[float]) -> Adjustment | None:
-        cp = cp_ref + np.array(cp_error)
-        args = (t, plan, 2, cp, cp_ref, p_ref, support, swing, foot, 0.0, 400.0)
-        return StepAdjuster(params, OMEGA).update(*args)
-
-    toward_stance = [0.0, 0.10]  # +y: toward the left stance foot; the right foot swings
-    default = adjust(StepAdjustmentParams(), toward_stance)
-    assert default is not None
-    inward = np.array(default.landing_xy_m) - planned
-    assert inward[0] == pytest.approx(0.0)
-    assert inward[1] == pytest.approx(0.2 - StepAdjustmentParams().min_step_width_m)
-    assert math.hypot(*inward) <= option.dead_band_m
-    assert adjust(option, toward_stance) is None
-    forward_too = [0.3, 0.10]
-    moved, skipped = adjust(StepAdjustmentParams(), forward_too), adjust(option, forward_too)
-    assert moved is not None and skipped is not None
-    assert math.hypot(*(np.array(skipped.landing_xy_m) - planned)) > option.dead_band_m
-    assert skipped.landing_xy_m == pytest.approx(moved.landing_xy_m)
-
-
 def test_backward_reach_has_its_own_limit() -> None:
     stance = Foothold("right", (0.5, -0.1), 0.0)
     both_ways = StepAdjustmentParams(max_step_backward_m=None)
@@ -607,8 +573,6 @@ def test_hold_landed_foot_acts_only_with_step_adjustment() -> None:
         params = step_adjustment_params(config, touchdown_replan_m=0.03)
         assert params is not None and params.predict == enabled
         assert params.hold_landed_foot == enabled
-    config = StepAdjustmentConfig(enabled=True, dead_band_after_limits=True)
-    assert step_adjustment_params(config) == StepAdjustmentParams(dead_band_after_limits=True)
 
 
 def test_swing_accelerations_match_finite_differences() -> None:

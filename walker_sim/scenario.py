@@ -150,13 +150,6 @@ class StepAdjustmentConfig(StrictModel):
     touchdown_replan_m re-anchors, keep that re-plan). Off by default: on the held-out pushes it
     moves about as many walks up as down (docs/step_adjustment.md, "A foot held where it lands
     early")."""
-    dead_band_after_limits: bool = False
-    """The dead band also holds the move that the limits leave: a step whose landing the reach
-    limits (above all the width limit toward the stance foot: the legs never cross) and the swing
-    speed limit leave within dead_band_m of its plan, and that is not retimed, is not adjusted,
-    and its swing is not re-planned (false: only the predicted offset is held to the dead band,
-    so a push toward the stance foot re-plans the swing for a 2.5 cm inward move). Off by
-    default (docs/step_adjustment.md, "A dead band on the reachable move")."""
     adapt_timing: bool = True
     """Also land earlier than planned when the reach limits leave the landing point more than
     2 cm short of where the CP asks for it (step timing adaptation; false: the plan's timing)."""

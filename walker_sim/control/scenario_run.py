@@ -156,7 +156,6 @@ def step_adjustment_params(
         min_double_support_load=config.min_double_support_load,
         final_stand_load_share=config.final_stand_load_share,
         hold_landed_foot=config.enabled and config.hold_landed_foot,
-        dead_band_after_limits=config.dead_band_after_limits,
     )
 
 

@@ -143,10 +143,6 @@ class StepAdjustmentParams:
     # ground, for the rest of its swing; False: that rest is re-planned to its landing point like
     # a swing in the air (up to the clearance and down again).
     hold_landed_foot: bool = False
-    # The dead band also applies to the move that the limits leave (reach, then the swing speed):
-    # a step whose reachable move is within dead_band_m of its plan, and that is not retimed, is
-    # not adjusted yet (False: only the predicted offset is held to the dead band).
-    dead_band_after_limits: bool = False
     adapt_timing: bool = True  # also land earlier when the reach limits leave the CP unabsorbed
     min_retimed_time_left_s: float = 0.20  # an earlier touchdown leaves at least this much swing
     max_swing_speed_m_s: float = 1.0  # ... and at most this mean speed to the landing point
@@ -635,11 +631,11 @@ class StepAdjuster:
             cp_xy_m, cp_ref_xy_m, zmp_ref_xy_m, support, self.omega, time_left
         )
         desired = current + delta
-        starting = not self._active
-        if starting:
+        if not self._active:
             offset = desired - self._original_landing
             if math.hypot(float(offset[0]), float(offset[1])) <= params.dead_band_m:
                 return None
+            self._active = True
         stance = plan.footholds[step_index]
         landing_side = plan.footholds[landing_index].side
         target = self._reachable(
@@ -672,11 +668,6 @@ class StepAdjuster:
                 swing.end_time_s - earlier,
                 params.max_replanned_swing_speed_m_s,
             )
-        if starting and params.dead_band_after_limits and earlier == 0.0:
-            reachable = target - self._original_landing
-            if math.hypot(float(reachable[0]), float(reachable[1])) <= params.dead_band_m:
-                return None
-        self._active = True
         move = target - current
         if earlier == 0.0 and math.hypot(float(move[0]), float(move[1])) <= (
             params.min_target_change_m

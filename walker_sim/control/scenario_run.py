@@ -156,6 +156,7 @@ def step_adjustment_params(
         min_double_support_load=config.min_double_support_load,
         final_stand_load_share=config.final_stand_load_share,
         hold_landed_foot=config.enabled and config.hold_landed_foot,
+        max_later_touchdown_s=config.max_later_touchdown_s,
     )
 
 
@@ -573,6 +574,8 @@ class WalkerRun:
                 + (
                     f", {adjustment.earlier_s:.2f} s earlier than planned"
                     if adjustment.earlier_s > 0.0
+                    else f", {-adjustment.earlier_s:.2f} s later than planned"
+                    if adjustment.earlier_s < -1e-9
                     else ""
                 ),
                 step=adjustment.step_index,

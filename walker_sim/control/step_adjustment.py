@@ -148,6 +148,10 @@ class StepAdjustmentParams:
     max_swing_speed_m_s: float = 1.0  # ... and at most this mean speed to the landing point
     retime_resolution_s: float = 0.01  # touchdown moves earlier in steps of this
     retime_residual_m: float = 0.02  # landing error left by the reach limits that retimes a step
+    # A retimed step may also land up to this much later than planned, when that leaves less of
+    # the landing point unreached (0: earlier only). Toward the stance foot the width limit holds
+    # the foot in while the ZMP on the stance sole's outer edge carries the CP toward it.
+    max_later_touchdown_s: float = 0.0
     # A predicted move is cut short where the re-planned swing would move the foot faster than
     # this (peak horizontal speed of the swing reference from its current state; None: no limit).
     max_replanned_swing_speed_m_s: float | None = 2.0
@@ -543,7 +547,7 @@ class Adjustment:
     offset_from_original_xy_m: XY  # landing point minus where it was planned before this step
     time_left_s: float
     moved_xy_m: XY = (0.0, 0.0)  # how far this re-plan moved the footholds
-    earlier_s: float = 0.0  # how much earlier the step now lands than when it began
+    earlier_s: float = 0.0  # how much earlier the step now lands than when it began (< 0: later)
 
 
 class StepAdjuster:
@@ -694,7 +698,7 @@ class StepAdjuster:
                     if params.tilt_clearance
                     else None
                 ),
-                end_time_s=swing.end_time_s - earlier if earlier > 0.0 else None,
+                end_time_s=swing.end_time_s - earlier if earlier != 0.0 else None,
             ),
             target,
             time_left - earlier,
@@ -775,7 +779,61 @@ class StepAdjuster:
             if left_over <= params.retime_residual_m:
                 break
             k += 1
+        if params.max_later_touchdown_s > 0.0:
+            best = self._later_touchdown(
+                plan, step_index, current, cp_xy_m, p_ref, support, time_left, com_m, best
+            )
         return best[1], best[2]
+
+    def _later_touchdown(
+        self,
+        plan: FootstepPlan,
+        step_index: int,
+        current: NDArray[np.float64],
+        cp_xy_m: NDArray[np.float64],
+        p_ref: NDArray[np.float64],
+        support: SupportPolygon,
+        time_left_s: float,
+        com_m: NDArray[np.float64] | None,
+        earlier_best: tuple[float, float, NDArray[np.float64]],
+    ) -> tuple[float, float, NDArray[np.float64]]:
+        """(left over [m], how much earlier [s] (negative: later), where): ``earlier_best``, or a
+        later touchdown on the same grid, up to ``max_later_touchdown_s`` after the step's
+        planned one, if it leaves less unreached (the first later one within
+        ``retime_residual_m``, else the one that leaves least); when both leave at most
+        ``retime_residual_m``, the smaller change of time."""
+        params = self.params
+        xi_end = np.asarray(plan.segments[step_index].cp_end_xy_m, dtype=float)
+        stance = plan.footholds[step_index]
+        side = plan.footholds[step_index + 1].side
+        room_s = (
+            self._planned_duration_s
+            + params.max_later_touchdown_s
+            - plan.segments[step_index].duration_s
+        )
+        later_best: tuple[float, float, NDArray[np.float64]] | None = None
+        k = 1
+        while k * params.retime_resolution_s <= room_s + 1e-9:
+            later = k * params.retime_resolution_s
+            t_new = time_left_s + later
+            xi_ref = p_ref + math.exp(-self.omega * t_new) * (xi_end - p_ref)
+            p_s, delta = support_zmp_and_offset_xy_m(
+                cp_xy_m, xi_ref, p_ref, support, self.omega, t_new
+            )
+            desired = current + delta
+            reach = self._reachable(desired, current, com_m, cp_xy_m, p_s, stance, side, t_new)
+            left_over = float(np.hypot(*(desired - reach)))
+            if later_best is None or left_over < later_best[0] - 1e-9:
+                later_best = (left_over, -later, reach)
+            if left_over <= params.retime_residual_m:
+                break
+            k += 1
+        if later_best is None:
+            return earlier_best
+        residual = params.retime_residual_m
+        if later_best[0] <= residual and earlier_best[0] <= residual:
+            return later_best if -later_best[1] < earlier_best[1] else earlier_best
+        return later_best if later_best[0] < earlier_best[0] - 1e-9 else earlier_best
 
     def touchdown(
         self,

@@ -344,6 +344,43 @@ def test_reach_clamp_never_crosses_the_legs_and_limits_the_step() -> None:
     assert point == pytest.approx([params.min_step_width_m, 0.0])
 
 
+def test_a_later_touchdown_lets_a_cp_inside_the_stance_sole_come_to_the_held_in_foot() -> None:
+    """Toward the stance foot the width limit holds the landing 2 cm inward (the legs never
+    cross). With the CP inside the stance sole's outer edge, where the ZMP is, the CP moves
+    toward the swinging foot for as long as the single support lasts: with
+    max_later_touchdown_s the step lands later (never more than that), by default it does not.
+    A CP beyond the edge runs outward, and no later touchdown is taken."""
+    plan, support, swing = _step_2_swing()
+    p_ref = np.array(plan.footholds[2].position_xy_m)  # the left stance foot, y = 0.1
+    cp_ref = p_ref + np.array([0.05, -0.03])
+    t = 3.5
+    foot = np.array(swing.horizontal(t)[0][0:2])
+    planned_s = plan.segments[2].duration_s
+    edge_y = max(y for _, y in support.vertices_xy_m)
+
+    def adjust(later_s: float, cp_error_y: float) -> Adjustment:
+        cp = cp_ref + np.array([0.0, cp_error_y])
+        args = (t, plan, 2, cp, cp_ref, p_ref, support, swing, foot, 0.0, 400.0)
+        adjustment = StepAdjuster(
+            StepAdjustmentParams(max_later_touchdown_s=later_s), OMEGA
+        ).update(*args)
+        assert adjustment is not None
+        return adjustment
+
+    assert cp_ref[1] + 0.06 < edge_y < cp_ref[1] + 0.09
+    default, later = adjust(0.0, 0.06), adjust(0.2, 0.06)
+    assert default.earlier_s == 0.0
+    assert -0.2 - 1e-9 <= later.earlier_s < 0.0
+    assert later.plan.segments[2].duration_s == pytest.approx(planned_s - later.earlier_s)
+    assert later.time_left_s == pytest.approx(default.time_left_s - later.earlier_s)
+    assert later.swing is not None and later.swing.end_time_s == pytest.approx(
+        swing.end_time_s - later.earlier_s
+    )
+    assert later.landing_xy_m == pytest.approx(default.landing_xy_m)  # still held in
+    beyond = adjust(0.2, 0.09)
+    assert beyond.earlier_s >= 0.0
+
+
 def test_backward_reach_has_its_own_limit() -> None:
     stance = Foothold("right", (0.5, -0.1), 0.0)
     both_ways = StepAdjustmentParams(max_step_backward_m=None)
@@ -573,6 +610,8 @@ def test_hold_landed_foot_acts_only_with_step_adjustment() -> None:
         params = step_adjustment_params(config, touchdown_replan_m=0.03)
         assert params is not None and params.predict == enabled
         assert params.hold_landed_foot == enabled
+    config = StepAdjustmentConfig(enabled=True, max_later_touchdown_s=0.2)
+    assert step_adjustment_params(config) == StepAdjustmentParams(max_later_touchdown_s=0.2)
 
 
 def test_swing_accelerations_match_finite_differences() -> None:

@@ -154,11 +154,11 @@ class StepAdjustmentConfig(StrictModel):
     """Also land earlier than planned when the reach limits leave the landing point more than
     2 cm short of where the CP asks for it (step timing adaptation; false: the plan's timing)."""
     max_later_touchdown_s: Annotated[float, Field(ge=0.0, le=1.0, allow_inf_nan=False)] = 0.0
-    """With `adapt_timing`, a step may also land up to this much later than planned, when that
-    leaves less of the landing point the CP asks for out of reach (0: earlier only). Toward the
-    stance foot the width limit holds the landing in (the legs never cross), while the ZMP on
-    the stance sole's outer edge carries the CP toward it: a later touchdown lets it get there.
-    Off by default (docs/step_adjustment.md, "A later touchdown")."""
+    """With `adapt_timing`, a step whose landing the width limit holds in (the CP asks for one
+    across it, toward the stance foot; the legs never cross) may also land up to this much later
+    than planned, when that leaves less of the landing point out of reach (0: earlier only): the
+    ZMP on the stance sole's outer edge carries a CP inside that edge toward the held-in foot for
+    as long as it stands. Off by default (docs/step_adjustment.md, "A later touchdown")."""
     min_retimed_time_left_s: Annotated[float, Field(ge=0.0, le=5.0, allow_inf_nan=False)] = 0.20
     """An earlier touchdown is never less than this far ahead."""
     max_swing_speed_m_s: Annotated[float, Field(gt=0.0, le=10.0, allow_inf_nan=False)] = 1.0

@@ -148,9 +148,10 @@ class StepAdjustmentParams:
     max_swing_speed_m_s: float = 1.0  # ... and at most this mean speed to the landing point
     retime_resolution_s: float = 0.01  # touchdown moves earlier in steps of this
     retime_residual_m: float = 0.02  # landing error left by the reach limits that retimes a step
-    # A retimed step may also land up to this much later than planned, when that leaves less of
-    # the landing point unreached (0: earlier only). Toward the stance foot the width limit holds
-    # the foot in while the ZMP on the stance sole's outer edge carries the CP toward it.
+    # A retimed step whose landing the width limit holds in (the CP asks for one across it,
+    # toward the stance foot) may also land up to this much later than planned, when that leaves
+    # less of the landing point unreached (0: earlier only): the ZMP on the stance sole's outer
+    # edge carries a CP inside that edge toward the held-in foot for as long as it stands.
     max_later_touchdown_s: float = 0.0
     # A predicted move is cut short where the re-planned swing would move the foot faster than
     # this (peak horizontal speed of the swing reference from its current state; None: no limit).
@@ -319,6 +320,17 @@ def clamp_to_com_reach(
         return np.asarray(target_xy_m, dtype=float)
     shift = clamped - along
     return np.array([float(target_xy_m[0]) + c * shift, float(target_xy_m[1]) + s * shift])
+
+
+def width_toward_swing_side_m(
+    target_xy_m: NDArray[np.float64], stance: Foothold, swing_side: str
+) -> float:
+    """How far ``target_xy_m`` lies to the swinging foot's side of the stance foot, in the stance
+    foot's frame [m] (below ``min_step_width_m``: a landing the width limit holds in)."""
+    c, s = math.cos(stance.yaw_rad), math.sin(stance.yaw_rad)
+    dx = float(target_xy_m[0]) - stance.position_xy_m[0]
+    dy = float(target_xy_m[1]) - stance.position_xy_m[1]
+    return (1.0 if swing_side == "left" else -1.0) * (-s * dx + c * dy)
 
 
 def clamp_to_reach(
@@ -661,6 +673,8 @@ class StepAdjuster:
                     com_m,
                     target,
                     left_over,
+                    held_in=width_toward_swing_side_m(desired, stance, landing_side)
+                    < params.min_step_width_m,
                 )
         if params.max_replanned_swing_speed_m_s is not None:
             target = speed_limited_target(
@@ -739,6 +753,7 @@ class StepAdjuster:
         com_m: NDArray[np.float64] | None,
         target: NDArray[np.float64],
         left_over_m: float,
+        held_in: bool = False,
     ) -> tuple[float, NDArray[np.float64]]:
         """(how much earlier to land [s], where): the latest touchdown, on a grid of
         ``retime_resolution_s`` back from the planned one, at which the reach limits leave at most
@@ -749,7 +764,9 @@ class StepAdjuster:
         The step's planned end-of-step CP ξ_end does not depend on its own duration (the backward
         recursion runs from the later steps), so with touchdown T from now the planned CP now is
         ξ_ref = p_ref + e^{−ωT}(ξ_end − p_ref), and Δ, p_s and the limits follow as for the
-        planned touchdown (:func:`support_zmp_and_offset_xy_m`)."""
+        planned touchdown (:func:`support_zmp_and_offset_xy_m`). ``held_in``: the CP asks for a
+        landing across the width limit toward the stance foot; only then may the step land later
+        (``max_later_touchdown_s``, :meth:`_later_touchdown`)."""
         params = self.params
         time_left = swing.end_time_s - time_s
         xi_end = np.asarray(plan.segments[step_index].cp_end_xy_m, dtype=float)
@@ -779,7 +796,7 @@ class StepAdjuster:
             if left_over <= params.retime_residual_m:
                 break
             k += 1
-        if params.max_later_touchdown_s > 0.0:
+        if params.max_later_touchdown_s > 0.0 and held_in:
             best = self._later_touchdown(
                 plan, step_index, current, cp_xy_m, p_ref, support, time_left, com_m, best
             )

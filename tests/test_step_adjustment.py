@@ -379,6 +379,10 @@ def test_a_later_touchdown_lets_a_cp_inside_the_stance_sole_come_to_the_held_in_
     assert later.landing_xy_m == pytest.approx(default.landing_xy_m)  # still held in
     beyond = adjust(0.2, 0.09)
     assert beyond.earlier_s >= 0.0
+    # Toward the swinging foot, beyond the 0.40 m width: earlier, as without the option (a later
+    # touchdown is only for a landing held in).
+    outward = adjust(0.2, -0.15)
+    assert outward.earlier_s == adjust(0.0, -0.15).earlier_s > 0.0
 
 
 def test_backward_reach_has_its_own_limit() -> None:

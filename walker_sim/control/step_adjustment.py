@@ -49,7 +49,12 @@ depend on the step's own duration, so with touchdown T from now the planned CP i
 ``retime_resolution_s`` grid for the latest touchdown whose reachable landing leaves at most
 ``retime_residual_m`` (else the one that leaves least), no sooner than
 ``min_retimed_time_left_s`` and no faster than ``max_swing_speed_m_s`` on average for the foot.
-The plan's step shrinks by the time gained; later steps keep their durations.
+The plan's step shrinks by the time gained; later steps keep their durations. With
+``max_later_touchdown_s`` (an option since stop 35, off by default) a step whose landing the
+width limit holds in, the CP asking for one across it toward the stance foot, may also land up to
+that much later than planned, on the same grid, when that leaves less unreached: with the ZMP on
+the stance sole's outer edge and the CP inside it, eq. (7) carries the CP toward the held-in foot
+for as long as the single support lasts (Khadiv et al. 2016 bound the step time on both sides).
 
 A move is also cut short where the swing re-planned to it would move the foot faster than
 ``max_replanned_swing_speed_m_s`` (2 m/s; a nominal swing peaks at 1.1 m/s): the quintic from

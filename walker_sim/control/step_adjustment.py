@@ -833,17 +833,26 @@ class StepAdjuster:
             + params.max_later_touchdown_s
             - plan.segments[step_index].duration_s
         )
+        # The swing leg's reach from the CoM stays that of the current touchdown: waiting moves
+        # the CoM under a landing far ahead or behind, and a limit that followed it would make a
+        # later touchdown look better for a forward push, whose CP runs away meanwhile.
+        xi_ref_now = p_ref + math.exp(-self.omega * time_left_s) * (xi_end - p_ref)
+        p_s_now, _ = support_zmp_and_offset_xy_m(
+            cp_xy_m, xi_ref_now, p_ref, support, self.omega, time_left_s
+        )
         later_best: tuple[float, float, NDArray[np.float64]] | None = None
         k = 1
         while k * params.retime_resolution_s <= room_s + 1e-9:
             later = k * params.retime_resolution_s
             t_new = time_left_s + later
             xi_ref = p_ref + math.exp(-self.omega * t_new) * (xi_end - p_ref)
-            p_s, delta = support_zmp_and_offset_xy_m(
+            _, delta = support_zmp_and_offset_xy_m(
                 cp_xy_m, xi_ref, p_ref, support, self.omega, t_new
             )
             desired = current + delta
-            reach = self._reachable(desired, current, com_m, cp_xy_m, p_s, stance, side, t_new)
+            reach = self._reachable(
+                desired, current, com_m, cp_xy_m, p_s_now, stance, side, time_left_s
+            )
             left_over = float(np.hypot(*(desired - reach)))
             if later_best is None or left_over < later_best[0] - 1e-9:
                 later_best = (left_over, -later, reach)

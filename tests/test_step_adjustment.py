@@ -358,8 +358,8 @@ def test_a_later_touchdown_lets_a_cp_inside_the_stance_sole_come_to_the_held_in_
     planned_s = plan.segments[2].duration_s
     edge_y = max(y for _, y in support.vertices_xy_m)
 
-    def adjust(later_s: float, cp_error_y: float) -> Adjustment:
-        cp = cp_ref + np.array([0.0, cp_error_y])
+    def adjust(later_s: float, cp_error_y: float, cp_error_x: float = 0.0) -> Adjustment:
+        cp = cp_ref + np.array([cp_error_x, cp_error_y])
         args = (t, plan, 2, cp, cp_ref, p_ref, support, swing, foot, 0.0, 400.0)
         adjustment = StepAdjuster(
             StepAdjustmentParams(max_later_touchdown_s=later_s), OMEGA
@@ -379,6 +379,13 @@ def test_a_later_touchdown_lets_a_cp_inside_the_stance_sole_come_to_the_held_in_
     assert later.landing_xy_m == pytest.approx(default.landing_xy_m)  # still held in
     beyond = adjust(0.2, 0.09)
     assert beyond.earlier_s >= 0.0
+    # A forward CP error that the step length already cuts: waiting would leave more out of reach
+    # along the foot, so the touchdown stays.
+    forward = adjust(0.2, 0.06, cp_error_x=0.1)
+    assert forward.landing_xy_m[0] == pytest.approx(
+        plan.footholds[2].position_xy_m[0] + StepAdjustmentParams().max_step_length_m
+    )
+    assert forward.earlier_s == 0.0
     # Toward the swinging foot, beyond the 0.40 m width: earlier, as without the option (a later
     # touchdown is only for a landing held in).
     outward = adjust(0.2, -0.15)

@@ -327,6 +327,13 @@ def clamp_to_com_reach(
     return np.array([float(target_xy_m[0]) + c * shift, float(target_xy_m[1]) + s * shift])
 
 
+def _along_stance_m(offset_xy_m: NDArray[np.float64], stance: Foothold) -> float:
+    """The component of ``offset_xy_m`` along the stance foot (its x) [m]."""
+    return math.cos(stance.yaw_rad) * float(offset_xy_m[0]) + math.sin(stance.yaw_rad) * float(
+        offset_xy_m[1]
+    )
+
+
 def width_toward_swing_side_m(
     target_xy_m: NDArray[np.float64], stance: Foothold, swing_side: str
 ) -> float:
@@ -837,9 +844,16 @@ class StepAdjuster:
         # the CoM under a landing far ahead or behind, and a limit that followed it would make a
         # later touchdown look better for a forward push, whose CP runs away meanwhile.
         xi_ref_now = p_ref + math.exp(-self.omega * time_left_s) * (xi_end - p_ref)
-        p_s_now, _ = support_zmp_and_offset_xy_m(
+        p_s_now, delta_now = support_zmp_and_offset_xy_m(
             cp_xy_m, xi_ref_now, p_ref, support, self.omega, time_left_s
         )
+        desired_now = current + delta_now
+        reach_now = self._reachable(
+            desired_now, current, com_m, cp_xy_m, p_s_now, stance, side, time_left_s
+        )
+        # Along the stance foot a later touchdown may not leave more out of reach than now: the
+        # width limit is what waiting is for, and a forward or backward CP only runs farther.
+        along_now = abs(_along_stance_m(desired_now - reach_now, stance))
         later_best: tuple[float, float, NDArray[np.float64]] | None = None
         k = 1
         while k * params.retime_resolution_s <= room_s + 1e-9:
@@ -853,6 +867,8 @@ class StepAdjuster:
             reach = self._reachable(
                 desired, current, com_m, cp_xy_m, p_s_now, stance, side, time_left_s
             )
+            if abs(_along_stance_m(desired - reach, stance)) > along_now + 1e-9:
+                break
             left_over = float(np.hypot(*(desired - reach)))
             if later_best is None or left_over < later_best[0] - 1e-9:
                 later_best = (left_over, -later, reach)

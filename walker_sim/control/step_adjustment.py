@@ -793,10 +793,7 @@ class StepAdjuster:
             t_new = time_left - earlier
             if t_new < params.min_retimed_time_left_s - 1e-9:
                 break
-            xi_ref = p_ref + math.exp(-self.omega * t_new) * (xi_end - p_ref)
-            p_s, delta = support_zmp_and_offset_xy_m(
-                cp_xy_m, xi_ref, p_ref, support, self.omega, t_new
-            )
+            p_s, delta = self._retimed_offset(cp_xy_m, p_ref, xi_end, support, t_new)
             desired = current + delta
             reach = self._reachable(desired, current, com_m, cp_xy_m, p_s, stance, side, t_new)
             travel = reach - foot_now
@@ -813,6 +810,19 @@ class StepAdjuster:
                 plan, step_index, current, cp_xy_m, p_ref, support, time_left, com_m, best
             )
         return best[1], best[2]
+
+    def _retimed_offset(
+        self,
+        cp_xy_m: NDArray[np.float64],
+        p_ref: NDArray[np.float64],
+        xi_end: NDArray[np.float64],
+        support: SupportPolygon,
+        time_left_s: float,
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """(p_s, Δ) with touchdown ``time_left_s`` from now: the planned CP now is then
+        ξ_ref = p_ref + e^{−ωT}(ξ_end − p_ref) (:meth:`_earlier_touchdown`)."""
+        xi_ref = p_ref + math.exp(-self.omega * time_left_s) * (xi_end - p_ref)
+        return support_zmp_and_offset_xy_m(cp_xy_m, xi_ref, p_ref, support, self.omega, time_left_s)
 
     def _later_touchdown(
         self,
@@ -843,10 +853,7 @@ class StepAdjuster:
         # The swing leg's reach from the CoM stays that of the current touchdown: waiting moves
         # the CoM under a landing far ahead or behind, and a limit that followed it would make a
         # later touchdown look better for a forward push, whose CP runs away meanwhile.
-        xi_ref_now = p_ref + math.exp(-self.omega * time_left_s) * (xi_end - p_ref)
-        p_s_now, delta_now = support_zmp_and_offset_xy_m(
-            cp_xy_m, xi_ref_now, p_ref, support, self.omega, time_left_s
-        )
+        p_s_now, delta_now = self._retimed_offset(cp_xy_m, p_ref, xi_end, support, time_left_s)
         desired_now = current + delta_now
         reach_now = self._reachable(
             desired_now, current, com_m, cp_xy_m, p_s_now, stance, side, time_left_s
@@ -859,10 +866,7 @@ class StepAdjuster:
         while k * params.retime_resolution_s <= room_s + 1e-9:
             later = k * params.retime_resolution_s
             t_new = time_left_s + later
-            xi_ref = p_ref + math.exp(-self.omega * t_new) * (xi_end - p_ref)
-            _, delta = support_zmp_and_offset_xy_m(
-                cp_xy_m, xi_ref, p_ref, support, self.omega, t_new
-            )
+            _, delta = self._retimed_offset(cp_xy_m, p_ref, xi_end, support, t_new)
             desired = current + delta
             reach = self._reachable(
                 desired, current, com_m, cp_xy_m, p_s_now, stance, side, time_left_s

@@ -327,11 +327,11 @@ def clamp_to_com_reach(
     return np.array([float(target_xy_m[0]) + c * shift, float(target_xy_m[1]) + s * shift])
 
 
-def _along_stance_m(offset_xy_m: NDArray[np.float64], stance: Foothold) -> float:
-    """The component of ``offset_xy_m`` along the stance foot (its x) [m]."""
-    return math.cos(stance.yaw_rad) * float(offset_xy_m[0]) + math.sin(stance.yaw_rad) * float(
-        offset_xy_m[1]
-    )
+def _in_stance_frame(offset_xy_m: NDArray[np.float64], stance: Foothold) -> tuple[float, float]:
+    """``offset_xy_m`` (world) in the stance foot's frame: (along the foot, to its left) [m]."""
+    c, s = math.cos(stance.yaw_rad), math.sin(stance.yaw_rad)
+    dx, dy = float(offset_xy_m[0]), float(offset_xy_m[1])
+    return c * dx + s * dy, -s * dx + c * dy
 
 
 def width_toward_swing_side_m(
@@ -339,10 +339,8 @@ def width_toward_swing_side_m(
 ) -> float:
     """How far ``target_xy_m`` lies to the swinging foot's side of the stance foot, in the stance
     foot's frame [m] (below ``min_step_width_m``: a landing the width limit holds in)."""
-    c, s = math.cos(stance.yaw_rad), math.sin(stance.yaw_rad)
-    dx = float(target_xy_m[0]) - stance.position_xy_m[0]
-    dy = float(target_xy_m[1]) - stance.position_xy_m[1]
-    return (1.0 if swing_side == "left" else -1.0) * (-s * dx + c * dy)
+    _, local_y = _in_stance_frame(target_xy_m - np.asarray(stance.position_xy_m), stance)
+    return local_y if swing_side == "left" else -local_y
 
 
 def clamp_to_reach(
@@ -353,9 +351,7 @@ def clamp_to_reach(
 ) -> NDArray[np.float64]:
     """The closest landing point to ``target_xy_m`` within the stance leg's reach, no crossing."""
     c, s = math.cos(stance.yaw_rad), math.sin(stance.yaw_rad)
-    dx = float(target_xy_m[0]) - stance.position_xy_m[0]
-    dy = float(target_xy_m[1]) - stance.position_xy_m[1]
-    local_x, local_y = c * dx + s * dy, -s * dx + c * dy
+    local_x, local_y = _in_stance_frame(target_xy_m - np.asarray(stance.position_xy_m), stance)
     backward_m = (
         params.max_step_length_m
         if params.max_step_backward_m is None
@@ -685,7 +681,8 @@ class StepAdjuster:
                     com_m,
                     target,
                     left_over,
-                    held_in=width_toward_swing_side_m(desired, stance, landing_side)
+                    held_in=params.max_later_touchdown_s > 0.0
+                    and width_toward_swing_side_m(desired, stance, landing_side)
                     < params.min_step_width_m,
                 )
         if params.max_replanned_swing_speed_m_s is not None:
@@ -860,7 +857,7 @@ class StepAdjuster:
         )
         # Along the stance foot a later touchdown may not leave more out of reach than now: the
         # width limit is what waiting is for, and a forward or backward CP only runs farther.
-        along_now = abs(_along_stance_m(desired_now - reach_now, stance))
+        along_now = abs(_in_stance_frame(desired_now - reach_now, stance)[0])
         later_best: tuple[float, float, NDArray[np.float64]] | None = None
         k = 1
         while k * params.retime_resolution_s <= room_s + 1e-9:
@@ -871,7 +868,7 @@ class StepAdjuster:
             reach = self._reachable(
                 desired, current, com_m, cp_xy_m, p_s_now, stance, side, time_left_s
             )
-            if abs(_along_stance_m(desired - reach, stance)) > along_now + 1e-9:
+            if abs(_in_stance_frame(desired - reach, stance)[0]) > along_now + 1e-9:
                 break
             left_over = float(np.hypot(*(desired - reach)))
             if later_best is None or left_over < later_best[0] - 1e-9:

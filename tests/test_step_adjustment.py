@@ -625,6 +625,17 @@ def test_hold_landed_foot_acts_only_with_step_adjustment() -> None:
     assert step_adjustment_params(config) == StepAdjustmentParams(max_later_touchdown_s=0.2)
 
 
+def test_the_step_load_share_setting_reaches_the_adjuster() -> None:
+    """Off by default; the scenario key sets the adjuster's parameter, and nothing else."""
+    from walker_sim.control.scenario_run import step_adjustment_params
+    from walker_sim.scenario import StepAdjustmentConfig
+
+    assert not StepAdjustmentConfig().step_load_share_gives_way
+    assert not StepAdjustmentParams().step_load_share_gives_way
+    config = StepAdjustmentConfig(enabled=True, step_load_share_gives_way=True)
+    assert step_adjustment_params(config) == StepAdjustmentParams(step_load_share_gives_way=True)
+
+
 def test_swing_accelerations_match_finite_differences() -> None:
     swing = SwingTrajectory.plan(
         1.0, 0.84, np.array([0.0, 0.1, 0.0]), np.array([0.5, 0.1, 0.1]), 0.05

@@ -181,6 +181,14 @@ class StepAdjustmentConfig(StrictModel):
     """The same share in the final stand after a moved last landing, while the measured CP lies
     between the shares (a CP beyond them needs the ZMP beyond it, and the bound gives way).
     Without it CPT rocked from foot to foot for the whole final stand after a pushed last step."""
+    step_load_share_gives_way: bool = False
+    """In a step's double support after a moved landing, the share gives way as in the final
+    stand to a measured CP beyond the shares. Pushed toward the swinging foot, a landed step's
+    CP ran on past the new foot's outer edge while the share held the ZMP short of it, and the
+    walk fell where fixed footholds stay up (docs/step_adjustment.md, "The load share in a
+    step's double support"). Off by default: on the held-out pushes stepping loses 5 walks that
+    fixed footholds keep instead of 8, but 2 of the 48 IHMC-style lateral pushes toward the
+    stance foot and 3 shipped stepping walks that stay up fall with it."""
     max_extra_steps: Annotated[int, Field(ge=0, le=20, multiple_of=2)] = 0
     """End of the walk (needs `enabled`): when the CP runs away outside the final support, add a
     capture step towards it and a step that brings the other foot beside (two steps each time),

@@ -155,6 +155,7 @@ def step_adjustment_params(
         max_extra_steps=config.max_extra_steps,
         min_double_support_load=config.min_double_support_load,
         final_stand_load_share=config.final_stand_load_share,
+        step_load_share_gives_way=config.step_load_share_gives_way,
         hold_landed_foot=config.enabled and config.hold_landed_foot,
         max_later_touchdown_s=config.max_later_touchdown_s,
     )

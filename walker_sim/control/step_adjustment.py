@@ -93,7 +93,9 @@ landed foot's share lost the traced CPT walk again; bounding both costs some for
 (CPS with stepping on rigid ground: 140 to 115 N). So it is in the final stand after a moved last
 landing (``final_stand_load_share``), but only while the measured CP lies between the shares: a
 CP beyond them is taken back only by a ZMP beyond it. Without it CPT rocked from foot to foot for
-the whole stand after a pushed last step. docs/step_adjustment.md has the figures.
+the whole stand after a pushed last step. With ``step_load_share_gives_way`` the bound gives way
+in the same way in a step's double support: a CP that ran past the new foot after it landed was
+held there by a ZMP kept short of it. docs/step_adjustment.md has the figures.
 """
 
 from __future__ import annotations
@@ -173,6 +175,9 @@ class StepAdjustmentParams:
     # ... and in the final stand after a moved last landing, while the measured CP is itself
     # between those shares (a CP beyond them needs the ZMP beyond it).
     final_stand_load_share: bool = True
+    # ... and in a step's double support too, the bound giving way in the same way to a CP
+    # beyond the shares (False: the bound holds there whatever the CP).
+    step_load_share_gives_way: bool = False
 
     def __post_init__(self) -> None:
         if self.max_step_backward_m is not None and not (

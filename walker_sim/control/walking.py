@@ -261,9 +261,10 @@ class WalkingController:
             trailing = self.plan.footholds[segment.index - 1].position_xy_m
             leading = self.plan.footholds[segment.index].position_xy_m
             share_min = adjuster.params.min_double_support_load
-            if segment.kind == "final_stand":
+            if segment.kind == "final_stand" or adjuster.params.step_load_share_gives_way:
                 # CPT rocked from foot to foot there without the bound; it gives way to a CP
-                # beyond the shares, which only a ZMP beyond it takes back.
+                # beyond the shares, which only a ZMP beyond it takes back (in a step's double
+                # support too with the option: a CP past the new foot ran on there).
                 share_min = load_share_bound_for_cp(
                     (float(est.cp_xy_m[0]), float(est.cp_xy_m[1])), trailing, leading, share_min
                 )

@@ -29,7 +29,7 @@ def test_held_out_names_the_seed_sets_the_docs_use() -> None:
     named = re.search(r"docs/step_adjustment\.md uses 2026-2027 and 2031-(\d{4})", text)
     assert named is not None, text
     last = int(named.group(1))
-    assert last >= 2070  # the fresh sets of stop 35
+    assert last >= 2074  # the fresh set of stop 36
     docs = (REPO / "docs" / "step_adjustment.md").read_text()
     for seed in [2026, 2027, *range(2031, last + 1)]:  # every seed the help names
         assert re.search(rf"\b{seed}\b", docs), seed

@@ -34,7 +34,7 @@ def register(app: typer.Typer) -> None:
             list[int],
             typer.Option(
                 help="Seed of a set (repeat for several; docs/step_adjustment.md uses 2026-2027 "
-                "and 2031-2070)."
+                "and 2031-2074)."
             ),
         ],
         out: Annotated[Path, typer.Option(help="Output folder (results.csv, cases/, summary.md).")],

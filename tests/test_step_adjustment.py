@@ -452,6 +452,58 @@ def test_replanned_swing_is_continuous_holds_clearance_and_lands_at_rest() -> No
         assert fd == pytest.approx(new.height(t)[1], abs=1e-5)
 
 
+@pytest.mark.parametrize("t0", [1.50, 1.70])  # 0.34 s and 0.14 s before touchdown
+def test_a_replanned_swing_with_a_descent_time_comes_down_slowly_and_lands_at_rest(
+    t0: float,
+) -> None:
+    swing = SwingTrajectory.plan(
+        start_time_s=1.0,
+        duration_s=0.84,
+        start_xy_yaw=np.array([0.0, 0.1, 0.0]),
+        end_xy_yaw=np.array([0.5, 0.1, 0.0]),
+        height_m=0.05,
+    )
+    descent, end = 0.15, swing.end_time_s
+    target = np.array([0.6, 0.2, 0.0])
+    abrupt = replanned_swing(swing, t0, target, settle_s=0.05)
+    new = replanned_swing(swing, t0, target, settle_s=0.05, descent_s=descent)
+    times = np.linspace(t0, end, 4001)
+    # The horizontal motion is the abrupt settle's; only the height differs.
+    for t in times[::200]:
+        assert np.allclose(new.horizontal(t)[0], abrupt.horizontal(t)[0], atol=1e-12)
+    # Continuous with the old swing, and in height and rate throughout (finite differences).
+    assert new.height(t0) == pytest.approx(swing.height(t0), abs=1e-9)
+    z = np.array([new.height(t)[0] for t in times])
+    dz = np.array([new.height(t)[1] for t in times])
+    assert np.max(np.abs(np.diff(z))) < 1e-4 and np.max(np.abs(np.diff(dz))) < 5e-3
+    assert np.allclose(np.gradient(z, times)[1:-1], dz[1:-1], atol=2e-3)
+    # At rest on the ground at touchdown, in the air until then.
+    z_end, dz_end = new.height(end)
+    assert z_end == pytest.approx(0.0, abs=1e-9) and dz_end == pytest.approx(0.0, abs=1e-9)
+    assert float(np.min(z[:-1])) > 0.0
+    # The descent starts at least `descent` before touchdown and is at most half as fast.
+    assert new.descent_start_s is not None
+    assert new.descent_start_s <= max(end - t0 - descent, 0.0) + 1e-12
+    abrupt_peak = -min(abrupt.height(t)[1] for t in times)
+    assert -float(np.min(dz)) < 0.5 * abrupt_peak
+    if new.descent_start_s > 0.0:  # from rest at the clearance: a quintic peaks at 1.875 h / T
+        top = new.height(t0 + new.descent_start_s)[0]
+        assert -float(np.min(dz)) == pytest.approx(1.875 * top / (end - t0 - new.descent_start_s))
+    with pytest.raises(InputError, match="swing_descent_s"):
+        StepAdjustmentParams(swing_descent_s=0.0)
+
+
+def test_the_swing_descent_setting_reaches_the_adjuster() -> None:
+    """Off by default; the scenario key sets the adjuster's parameter, and nothing else."""
+    from walker_sim.control.scenario_run import step_adjustment_params
+    from walker_sim.scenario import StepAdjustmentConfig
+
+    assert StepAdjustmentConfig().swing_descent_s is None
+    assert StepAdjustmentParams().swing_descent_s is None
+    config = StepAdjustmentConfig(enabled=True, swing_descent_s=0.15)
+    assert step_adjustment_params(config) == StepAdjustmentParams(swing_descent_s=0.15)
+
+
 def _peak_speed_m_s(swing: AdjustedSwing) -> float:
     times = np.linspace(swing.start_time_s, swing.start_time_s + swing.arrival_s, 2001)
     return max(float(np.hypot(*swing.horizontal(t)[1][0:2])) for t in times)

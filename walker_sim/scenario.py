@@ -189,6 +189,14 @@ class StepAdjustmentConfig(StrictModel):
     step's double support"). Off by default: on the held-out pushes stepping loses 5 walks that
     fixed footholds keep instead of 8, but 2 of the 48 IHMC-style lateral pushes toward the
     stance foot and 3 shipped stepping walks that stay up fall with it."""
+    swing_descent_s: Annotated[float, Field(gt=0.0, le=1.0, allow_inf_nan=False)] | None = None
+    """A swing re-planned by a prediction comes down over at least this long, starting while the
+    foot still moves to its new landing point (e.g. 0.15: a peak of 0.38 m/s from the 3 cm
+    clearance), instead of straight down in its last 0.05 s (1.1 m/s; null, the default).
+    A foot that arrived at 1 m/s bounced off and landed late in traced walks; with 0.15 it lands
+    once, but a robot leaning onto the lower foot strikes early, and on the held-out pushes it
+    keeps as many walks up as the default (docs/step_adjustment.md, "A slower descent of
+    re-planned swings"). Off by default."""
     max_extra_steps: Annotated[int, Field(ge=0, le=20, multiple_of=2)] = 0
     """End of the walk (needs `enabled`): when the CP runs away outside the final support, add a
     capture step towards it and a step that brings the other foot beside (two steps each time),

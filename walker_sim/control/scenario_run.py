@@ -156,6 +156,7 @@ def step_adjustment_params(
         min_double_support_load=config.min_double_support_load,
         final_stand_load_share=config.final_stand_load_share,
         step_load_share_gives_way=config.step_load_share_gives_way,
+        swing_descent_s=config.swing_descent_s,
         hold_landed_foot=config.enabled and config.hold_landed_foot,
         max_later_touchdown_s=config.max_later_touchdown_s,
     )

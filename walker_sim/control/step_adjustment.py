@@ -178,6 +178,9 @@ class StepAdjustmentParams:
     # ... and in a step's double support too, the bound giving way in the same way to a CP
     # beyond the shares (False: the bound holds there whatever the CP).
     step_load_share_gives_way: bool = False
+    # A predicted re-plan brings the sole down over at least this long, starting while the foot
+    # still moves, instead of in the last `swing_settle_s` (None: that abrupt settle).
+    swing_descent_s: float | None = None
 
     def __post_init__(self) -> None:
         if self.max_step_backward_m is not None and not (
@@ -193,6 +196,12 @@ class StepAdjustmentParams:
             raise InputError(
                 f"StepAdjustmentParams.max_reach_from_com_m = {self.max_reach_from_com_m!r} is "
                 "invalid: expected a finite number > 0 or None"
+            )
+        descent = self.swing_descent_s
+        if descent is not None and not (math.isfinite(descent) and descent > 0.0):
+            raise InputError(
+                f"StepAdjustmentParams.swing_descent_s = {descent!r} is invalid: expected a "
+                "finite number > 0 or None"
             )
         speed = self.max_replanned_swing_speed_m_s
         if speed is not None and not (math.isfinite(speed) and speed > 0.0):
@@ -396,10 +405,13 @@ class AdjustedSwing(SwingTrajectory):
 
     ``vertical_coefficients`` (6, 2): quintics in the time since ``start_time_s`` of the height
     above ground before arrival (column 0) and in the time since arrival after it (column 1).
+    ``descent_start_s`` (None: ``arrival_s``): where column 1 starts instead, for a descent that
+    begins while the foot still moves (``swing_descent_s``).
     """
 
     arrival_s: float
     vertical_coefficients: NDArray[np.float64]
+    descent_start_s: float | None = None
 
     @property
     def horizontal_duration_s(self) -> float:
@@ -408,8 +420,9 @@ class AdjustedSwing(SwingTrajectory):
     def _vertical_piece(self, t_s: float) -> tuple[float, int]:
         """(time into the piece, column of `vertical_coefficients`) at ``t_s``."""
         tau = min(max(t_s - self.start_time_s, 0.0), self.duration_s)
-        if tau > self.arrival_s:
-            return min(tau - self.arrival_s, self.duration_s - self.arrival_s), 1
+        split = self.arrival_s if self.descent_start_s is None else self.descent_start_s
+        if tau > split:
+            return min(tau - split, self.duration_s - split), 1
         return tau, 0
 
     def height(self, t_s: float) -> tuple[float, float]:
@@ -494,12 +507,17 @@ def replanned_swing(
     settle_s: float,
     clearance_m: float | None = None,
     end_time_s: float | None = None,
+    descent_s: float | None = None,
 ) -> AdjustedSwing:
     """The swing from the state of ``swing`` at ``time_s`` (position, velocity, acceleration) to
     ``end_xy_yaw``, at rest there ``settle_s`` before the touchdown time (at most half the
     time left); the sole rises to (or keeps) ``clearance_m`` (default: 60 % of the swing
     height) until then, and comes down to land at rest at touchdown. Touchdown: ``end_time_s``
-    (an earlier one, step timing adaptation), by default the planned one of ``swing``."""
+    (an earlier one, step timing adaptation), by default the planned one of ``swing``.
+
+    ``descent_s`` (None: from the arrival, ``settle_s``): the sole comes down over at least this
+    long, starting while the foot still moves; with less than 1.25 ``descent_s`` left it comes
+    down at once from its current height, rate and acceleration."""
     position, velocity = swing.horizontal(time_s)
     time_left = (swing.end_time_s if end_time_s is None else end_time_s) - time_s
     arrival = replan_arrival_s(time_left, settle_s)
@@ -514,16 +532,25 @@ def replanned_swing(
     z_abs, dz0 = swing.height(time_s)
     z0, ddz0 = z_abs - swing.ground_z_m, swing.height_acceleration(time_s)
     z_hold = max(z0, clearance)
-    up = quintic_coefficients(
-        np.array([z0]), np.array([dz0]), np.array([ddz0]), np.array([z_hold]), arrival
-    )
-    down = quintic_coefficients(
-        np.array([z_hold]),
-        np.zeros(1),
-        np.zeros(1),
-        np.zeros(1),
-        max(time_left - arrival, 1e-6),
-    )
+    split = arrival if descent_s is None else min(arrival, time_left - descent_s)
+    if descent_s is not None and split < 0.25 * descent_s:
+        # Too little time to rise to the clearance first: straight down from here.
+        split = 0.0
+        up = np.array([[z0], [dz0], [0.5 * ddz0], [0.0], [0.0], [0.0]])
+        down = quintic_coefficients(
+            np.array([z0]), np.array([dz0]), np.array([ddz0]), np.zeros(1), max(time_left, 1e-6)
+        )
+    else:
+        up = quintic_coefficients(
+            np.array([z0]), np.array([dz0]), np.array([ddz0]), np.array([z_hold]), split
+        )
+        down = quintic_coefficients(
+            np.array([z_hold]),
+            np.zeros(1),
+            np.zeros(1),
+            np.zeros(1),
+            max(time_left - split, 1e-6),
+        )
     return AdjustedSwing(
         start_time_s=time_s,
         duration_s=time_left,
@@ -533,6 +560,7 @@ def replanned_swing(
         bump_start_s=swing.bump_start_s,
         arrival_s=arrival,
         vertical_coefficients=np.hstack([up, down]),
+        descent_start_s=None if descent_s is None else split,
     )
 
 
@@ -727,6 +755,7 @@ class StepAdjuster:
                     else None
                 ),
                 end_time_s=swing.end_time_s - earlier if earlier != 0.0 else None,
+                descent_s=params.swing_descent_s,
             ),
             target,
             time_left - earlier,

@@ -193,10 +193,10 @@ class StepAdjustmentConfig(StrictModel):
     """A swing re-planned by a prediction comes down over at least this long, starting while the
     foot still moves to its new landing point (e.g. 0.15: a peak of 0.38 m/s from the 3 cm
     clearance), instead of straight down in its last 0.05 s (1.1 m/s; null, the default).
-    A foot that arrived at 1 m/s bounced off and landed late in traced walks; with 0.15 it lands
-    once, but a robot leaning onto the lower foot strikes early, and on the held-out pushes it
-    keeps as many walks up as the default (docs/step_adjustment.md, "A slower descent of
-    re-planned swings"). Off by default."""
+    In traced walks a foot touched while its reference was still 3-4 cm up and was lifted off
+    again; with 0.15 it lands once, but a robot leaning onto the lower foot strikes early, and
+    on the held-out pushes it keeps as many walks up as the default (docs/step_adjustment.md,
+    "A slower descent of re-planned swings"). Off by default."""
     max_extra_steps: Annotated[int, Field(ge=0, le=20, multiple_of=2)] = 0
     """End of the walk (needs `enabled`): when the CP runs away outside the final support, add a
     capture step towards it and a step that brings the other foot beside (two steps each time),

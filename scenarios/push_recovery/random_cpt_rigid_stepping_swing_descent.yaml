@@ -3,8 +3,9 @@ description: >-
   direction drawn from seed 7, rigid ground, CPT on both axes, with online step adjustment and
   step_adjustment.swing_descent_s: 0.15 (docs/step_adjustment.md, "A slower descent of
   re-planned swings"). Measured here: it walks to its stop point. Step 3's re-planned foot
-  comes down over 0.15 s and lands once, at 4.86-4.88 s. At the defaults (*_stepping) the foot
-  drops in the last 0.05 s, touches at 4.76 s, bounces off, is in the air again from 4.82 to
+  comes down over 0.15 s and lands once, at 4.86-4.88 s. At the defaults (*_stepping) the
+  foot touches at 4.76 s while its reference is still 3.2 cm up, is taken as landed early, and
+  the re-plan of the rest of its swing lifts it off again: it is in the air from 4.82 to
   4.89 s, lands for good at 4.90 s, and the robot falls at 8.17 s.
 model: walker
 seed: 7

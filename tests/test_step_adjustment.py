@@ -422,14 +422,19 @@ def test_reach_limits_are_checked() -> None:
         StepAdjustmentParams(min_double_support_load=0.5)
 
 
-def test_replanned_swing_is_continuous_holds_clearance_and_lands_at_rest() -> None:
-    swing = SwingTrajectory.plan(
+def _forward_swing() -> SwingTrajectory:
+    """A 0.84 s swing 0.5 m forward, 5 cm high, from t = 1 s."""
+    return SwingTrajectory.plan(
         start_time_s=1.0,
         duration_s=0.84,
         start_xy_yaw=np.array([0.0, 0.1, 0.0]),
         end_xy_yaw=np.array([0.5, 0.1, 0.0]),
         height_m=0.05,
     )
+
+
+def test_replanned_swing_is_continuous_holds_clearance_and_lands_at_rest() -> None:
+    swing = _forward_swing()
     t0 = 1.5
     new = replanned_swing(swing, t0, np.array([0.7, 0.35, 0.0]), settle_s=0.1)
     for t in (t0, t0 + 1e-9):
@@ -456,13 +461,7 @@ def test_replanned_swing_is_continuous_holds_clearance_and_lands_at_rest() -> No
 def test_a_replanned_swing_with_a_descent_time_comes_down_slowly_and_lands_at_rest(
     t0: float,
 ) -> None:
-    swing = SwingTrajectory.plan(
-        start_time_s=1.0,
-        duration_s=0.84,
-        start_xy_yaw=np.array([0.0, 0.1, 0.0]),
-        end_xy_yaw=np.array([0.5, 0.1, 0.0]),
-        height_m=0.05,
-    )
+    swing = _forward_swing()
     descent, end = 0.15, swing.end_time_s
     target = np.array([0.6, 0.2, 0.0])
     abrupt = replanned_swing(swing, t0, target, settle_s=0.05)
@@ -482,7 +481,7 @@ def test_a_replanned_swing_with_a_descent_time_comes_down_slowly_and_lands_at_re
     assert z_end == pytest.approx(0.0, abs=1e-9) and dz_end == pytest.approx(0.0, abs=1e-9)
     assert float(np.min(z[:-1])) > 0.0
     # The descent starts at least `descent` before touchdown and is at most half as fast.
-    assert new.descent_start_s is not None
+    assert abrupt.descent_start_s == abrupt.arrival_s
     assert new.descent_start_s <= max(end - t0 - descent, 0.0) + 1e-12
     abrupt_peak = -min(abrupt.height(t)[1] for t in times)
     assert -float(np.min(dz)) < 0.5 * abrupt_peak

@@ -403,15 +403,15 @@ class AdjustedSwing(SwingTrajectory):
     straight down in the time left (a foot still moving sideways or forward near the ground
     catches it, the more so as the pushed robot leans).
 
-    ``vertical_coefficients`` (6, 2): quintics in the time since ``start_time_s`` of the height
-    above ground before arrival (column 0) and in the time since arrival after it (column 1).
-    ``descent_start_s`` (None: ``arrival_s``): where column 1 starts instead, for a descent that
-    begins while the foot still moves (``swing_descent_s``).
+    ``vertical_coefficients`` (6, 2): quintics of the height above ground in the time since
+    ``start_time_s`` before ``descent_start_s`` (column 0) and in the time since
+    ``descent_start_s`` after it (column 1). The descent starts at the arrival, or earlier
+    while the foot still moves (``swing_descent_s``).
     """
 
     arrival_s: float
     vertical_coefficients: NDArray[np.float64]
-    descent_start_s: float | None = None
+    descent_start_s: float
 
     @property
     def horizontal_duration_s(self) -> float:
@@ -420,7 +420,7 @@ class AdjustedSwing(SwingTrajectory):
     def _vertical_piece(self, t_s: float) -> tuple[float, int]:
         """(time into the piece, column of `vertical_coefficients`) at ``t_s``."""
         tau = min(max(t_s - self.start_time_s, 0.0), self.duration_s)
-        split = self.arrival_s if self.descent_start_s is None else self.descent_start_s
+        split = self.descent_start_s
         if tau > split:
             return min(tau - split, self.duration_s - split), 1
         return tau, 0
@@ -534,23 +534,22 @@ def replanned_swing(
     z_hold = max(z0, clearance)
     split = arrival if descent_s is None else min(arrival, time_left - descent_s)
     if descent_s is not None and split < 0.25 * descent_s:
-        # Too little time to rise to the clearance first: straight down from here.
-        split = 0.0
+        # Too little time to rise to the clearance first: straight down from here (column 0
+        # is then read only at its start).
+        split, top = 0.0, (z0, dz0, ddz0)
         up = np.array([[z0], [dz0], [0.5 * ddz0], [0.0], [0.0], [0.0]])
-        down = quintic_coefficients(
-            np.array([z0]), np.array([dz0]), np.array([ddz0]), np.zeros(1), max(time_left, 1e-6)
-        )
     else:
+        top = (z_hold, 0.0, 0.0)
         up = quintic_coefficients(
             np.array([z0]), np.array([dz0]), np.array([ddz0]), np.array([z_hold]), split
         )
-        down = quintic_coefficients(
-            np.array([z_hold]),
-            np.zeros(1),
-            np.zeros(1),
-            np.zeros(1),
-            max(time_left - split, 1e-6),
-        )
+    down = quintic_coefficients(
+        np.array([top[0]]),
+        np.array([top[1]]),
+        np.array([top[2]]),
+        np.zeros(1),
+        max(time_left - split, 1e-6),
+    )
     return AdjustedSwing(
         start_time_s=time_s,
         duration_s=time_left,
@@ -560,7 +559,7 @@ def replanned_swing(
         bump_start_s=swing.bump_start_s,
         arrival_s=arrival,
         vertical_coefficients=np.hstack([up, down]),
-        descent_start_s=None if descent_s is None else split,
+        descent_start_s=split,
     )
 
 
@@ -578,6 +577,7 @@ def held_swing(swing: SwingTrajectory, time_s: float, xy_yaw: NDArray[np.float64
         bump_start_s=swing.bump_start_s,
         arrival_s=0.0,
         vertical_coefficients=np.zeros((6, 2)),
+        descent_start_s=0.0,
     )
 
 

@@ -492,6 +492,60 @@ def test_a_replanned_swing_with_a_descent_time_comes_down_slowly_and_lands_at_re
         StepAdjustmentParams(swing_descent_s=0.0)
 
 
+def test_a_foot_read_loaded_high_above_the_stance_sole_has_not_landed() -> None:
+    """The ankle F/T sensor reads the foot's own inertia too: a foot brought down hard by a
+    re-planned swing read 30-60 N with no contact, 3.5 cm up, and was taken for landed there
+    (``push_recovery/random_cpt_rigid_stepping``, 4.765 s). With ``contact_height_m`` such a foot
+    is not down, in the swing (``update``) nor in the double support after it (``touchdown``);
+    one as loaded within that height of the stance sole is."""
+    params = StepAdjustmentParams(adapt_timing=False, contact_height_m=0.02)
+    kwargs, _, _, _, _ = _retiming_case()
+    adjuster = StepAdjuster(params, OMEGA)
+    predicted = adjuster.update(**kwargs)
+    assert predicted is not None and predicted.kind == "predicted" and predicted.swing is not None
+    t = kwargs["time_s"] + 0.15  # the last quarter of the swing
+    foot = np.array(predicted.swing.horizontal(t)[0][0:2])
+    later = {
+        **kwargs,
+        "time_s": t,
+        "plan": predicted.plan,
+        "swing": predicted.swing,
+        "swing_foot_xy_m": foot,
+        "swing_foot_force_z_n": 60.0,
+    }
+    in_air = adjuster.update(**later, swing_sole_height_m=0.035)
+    assert in_air is None or in_air.kind == "predicted"
+    landed = adjuster.update(**later, swing_sole_height_m=0.015)
+    assert landed is not None and landed.kind == "landed"
+    # Without the setting the force alone decides, as before; with it, both must hold.
+    assert StepAdjuster(replace(params, contact_height_m=None), OMEGA).is_down(31.0, 0.035)
+    assert not adjuster.is_down(31.0, 0.035)
+    assert not adjuster.is_down(30.0, 0.0)
+    # In the double support: a late foot read loaded high up is not re-anchored yet.
+    hold = predicted.plan.footholds[3]
+    away = np.array(hold.position_xy_m) + np.array([0.1, 0.0])
+    fresh = StepAdjuster(params, OMEGA)
+    assert fresh.touchdown(3.7, kwargs["plan"], 3, away, None, 60.0, sole_height_m=0.03) is None
+    down = fresh.touchdown(3.7, kwargs["plan"], 3, away, None, 60.0, sole_height_m=0.01)
+    assert down is not None and down.kind == "landed"
+
+
+def test_the_contact_height_setting_is_checked_and_reaches_the_adjuster() -> None:
+    from walker_sim.control.scenario_run import step_adjustment_params
+    from walker_sim.scenario import StepAdjustmentConfig
+
+    for bad in (0.0, -0.01, math.inf, math.nan):
+        with pytest.raises(InputError, match="contact_height_m"):
+            StepAdjustmentParams(contact_height_m=bad)
+    for bad in (0.0, 0.5):
+        with pytest.raises(ValueError, match="contact_height_m"):
+            StepAdjustmentConfig(enabled=True, contact_height_m=bad)
+    assert StepAdjustmentConfig().contact_height_m is None
+    assert StepAdjustmentParams().contact_height_m is None
+    config = StepAdjustmentConfig(enabled=True, contact_height_m=0.02)
+    assert step_adjustment_params(config) == StepAdjustmentParams(contact_height_m=0.02)
+
+
 def test_the_swing_descent_setting_reaches_the_adjuster() -> None:
     """Off by default; the scenario key sets the adjuster's parameter, and nothing else."""
     from walker_sim.control.scenario_run import step_adjustment_params

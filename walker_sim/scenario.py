@@ -193,10 +193,28 @@ class StepAdjustmentConfig(StrictModel):
     """A swing re-planned by a prediction comes down over at least this long, starting while the
     foot still moves to its new landing point (e.g. 0.15: a peak of 0.38 m/s from the 3 cm
     clearance), instead of straight down in its last 0.05 s (1.1 m/s; null, the default).
-    In traced walks a foot touched while its reference was still 3-4 cm up and was lifted off
-    again; with 0.15 it lands once, but a robot leaning onto the lower foot strikes early, and
+    In traced walks the abrupt descent made the foot's ankle sensor read 30-60 N in the air, and
+    the foot was taken for landed there (corrected at stop 38: it had not touched; see
+    `contact_height_m`); with 0.15 it lands once, but a robot leaning onto the lower foot strikes
+    early, and
     on the held-out pushes it keeps as many walks up as the default (docs/step_adjustment.md,
     "A slower descent of re-planned swings"). Off by default."""
+    contact_height_m: Annotated[float, Field(gt=0.0, le=0.1, allow_inf_nan=False)] | None = None
+    """A foot counts as down for step adjustment only if its ankle force is over 30 N and the
+    estimated lowest corner of its sole is within this height of the other sole's lowest corner
+    [m] (null: the force alone; e.g. 0.02). The ankle F/T sensor also reads the foot's own
+    inertia: a foot brought down hard by a re-planned swing read 30-60 N while 3.5 cm up, and
+    was taken for landed there (docs/step_adjustment.md, "Landing read from the force
+    alone")."""
+    late_foot_reach_m_s: Annotated[float, Field(gt=0.0, le=2.0, allow_inf_nan=False)] | None = None
+    """A foot that is not down when its swing ends keeps reaching down at this speed [m/s]
+    (e.g. 0.2): its IK target goes below the ground, up to `late_foot_reach_max_m`, until the
+    foot is down, and comes back to the ground over 0.2 s. The IK runs upright, and a leaning
+    robot's swing foot hung 1-3 cm above the ground for up to 0.27 s after its swing ended
+    (docs/step_adjustment.md, "A late foot reaches down"). Null (the default): it stays at the
+    ground."""
+    late_foot_reach_max_m: Annotated[float, Field(gt=0.0, le=0.1, allow_inf_nan=False)] = 0.04
+    """How far below the ground a late foot's target may go [m] (with `late_foot_reach_m_s`)."""
     max_extra_steps: Annotated[int, Field(ge=0, le=20, multiple_of=2)] = 0
     """End of the walk (needs `enabled`): when the CP runs away outside the final support, add a
     capture step towards it and a step that brings the other foot beside (two steps each time),

@@ -12,6 +12,7 @@ import mujoco
 import numpy as np
 
 from walker_sim.control.estimator import GroundTruth, KinematicEstimator, StateEstimate
+from walker_sim.control.late_foot_reach import LateFootReachParams
 from walker_sim.control.run_log import BatchedLog, take_sample
 from walker_sim.control.step_adjustment import StepAdjuster, StepAdjustmentParams
 from walker_sim.control.touchdown_delay import TouchdownDelays
@@ -157,6 +158,12 @@ def step_adjustment_params(
         final_stand_load_share=config.final_stand_load_share,
         step_load_share_gives_way=config.step_load_share_gives_way,
         swing_descent_s=config.swing_descent_s,
+        contact_height_m=config.contact_height_m,
+        late_foot_reach=(
+            LateFootReachParams(config.late_foot_reach_m_s, config.late_foot_reach_max_m)
+            if config.late_foot_reach_m_s is not None
+            else None
+        ),
         hold_landed_foot=config.enabled and config.hold_landed_foot,
         max_later_touchdown_s=config.max_later_touchdown_s,
     )

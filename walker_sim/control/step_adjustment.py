@@ -109,6 +109,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from walker_sim.control.extra_steps import capture_prediction_xy_m, recovery_plan
+from walker_sim.control.late_foot_reach import LateFootReachParams
 from walker_sim.control.swing import SwingTrajectory, quintic_coefficients
 from walker_sim.core.footsteps import Foothold, FootstepPlan, replanned
 from walker_sim.core.zmp import SupportPolygon, foot_rectangle_xy_m
@@ -141,6 +142,10 @@ class StepAdjustmentParams:
     min_target_change_m: float = 0.005
     min_replan_interval_s: float = 0.01
     contact_force_n: float = 30.0  # a swing foot carrying more is on the ground: hold its target
+    # ... and only if the estimated lowest corner of its sole is within this of the other sole's
+    # lowest corner [m] (None: the force alone). The ankle F/T sensor reads the foot's own
+    # inertia too: a foot brought down hard read 30-60 N in the air, 3.5 cm up.
+    contact_height_m: float | None = None
     swing_settle_s: float = 0.05  # a re-planned swing reaches its landing point this long early
     # A re-planned swing holds the lowest corner of its sole, not its centre, at the clearance:
     # the clearance grows by how far the measured tilt of the swing sole drops that corner.
@@ -181,6 +186,9 @@ class StepAdjustmentParams:
     # A predicted re-plan brings the sole down over at least this long, starting while the foot
     # still moves, instead of in the last `swing_settle_s` (None: that abrupt settle).
     swing_descent_s: float | None = None
+    # A foot not yet down when its swing ends keeps reaching down below the ground in the IK
+    # (late_foot_reach module; None: it stays at the ground).
+    late_foot_reach: LateFootReachParams | None = None
 
     def __post_init__(self) -> None:
         if self.max_step_backward_m is not None and not (
@@ -196,6 +204,12 @@ class StepAdjustmentParams:
             raise InputError(
                 f"StepAdjustmentParams.max_reach_from_com_m = {self.max_reach_from_com_m!r} is "
                 "invalid: expected a finite number > 0 or None"
+            )
+        height = self.contact_height_m
+        if height is not None and not (math.isfinite(height) and height > 0.0):
+            raise InputError(
+                f"StepAdjustmentParams.contact_height_m = {height!r} is invalid: expected a "
+                "finite number > 0 or None"
             )
         descent = self.swing_descent_s
         if descent is not None and not (math.isfinite(descent) and descent > 0.0):
@@ -644,13 +658,15 @@ class StepAdjuster:
         stance_foot_force_z_n: float = math.inf,
         com_m: NDArray[np.float64] | None = None,
         swing_sole_drop_m: float = 0.0,
+        swing_sole_height_m: float = 0.0,
     ) -> Adjustment | None:
         """The re-planned walk if step ``step_index`` (in single support at ``time_s``) must land
         elsewhere, else None. ``com_m``: the measured CoM (x, y used), for the reach limit
         relative to the CoM at touchdown (None: that limit is not applied).
         ``swing_sole_drop_m``: how far the lowest corner of the swing sole is below its centre,
         measured (:func:`sole_corner_drop_m`); with ``tilt_clearance`` a re-planned swing holds
-        its sole that much higher.
+        its sole that much higher. ``swing_sole_height_m``: the estimated height of that corner
+        above the stance sole's lowest corner, for ``contact_height_m``.
 
         A swing foot loaded by the ground in the second half of its swing has landed early: the
         plan then moves to where it is (:meth:`touchdown`) and the step is no longer adjusted.
@@ -664,7 +680,7 @@ class StepAdjuster:
             self._original_landing = current.copy()
             self._planned_duration_s = plan.segments[step_index].duration_s
         time_left = swing.end_time_s - time_s
-        loaded = swing_foot_force_z_n > params.contact_force_n
+        loaded = self.is_down(swing_foot_force_z_n, swing_sole_height_m)
         # The half of the whole swing, from its lift-off (`bump_start_s`, which re-planned swings
         # keep): a re-planned swing starts at its re-plan, and half of what is left of it is not
         # the second half of the swing.
@@ -925,6 +941,7 @@ class StepAdjuster:
         sole_xy_m: NDArray[np.float64],
         swing: SwingTrajectory | None = None,
         foot_force_z_n: float = math.inf,
+        sole_height_m: float = 0.0,
     ) -> Adjustment | None:
         """Once per foothold, when its foot is down (early in the swing, or at the start of the
         next step): if the foot was sent elsewhere by a prediction, or it stands more than the
@@ -932,10 +949,11 @@ class StepAdjuster:
         the stance foot is held where it stands. ``swing``: the swing still under way, re-planned to
         end at the foot (with ``hold_landed_foot``, held at it). A foot carrying no more than
         ``contact_force_n`` is not down yet (a late foot, read mid-air): nothing happens until
-        it is."""
+        it is; nor, with ``contact_height_m``, is a foot whose lowest sole corner
+        (``sole_height_m`` above the other sole's) is higher than that."""
         if foothold_index in self._landed or foothold_index >= len(plan.footholds):
             return None
-        if foot_force_z_n <= self.params.contact_force_n:
+        if not self.is_down(foot_force_z_n, sole_height_m):
             return None
         self._landed.add(foothold_index)
         hold = plan.footholds[foothold_index]
@@ -967,6 +985,15 @@ class StepAdjuster:
             time_left,
             error,
         )
+
+    def is_down(self, foot_force_z_n: float, sole_height_m: float) -> bool:
+        """Whether a foot is on the ground: its ankle force is over ``contact_force_n`` and, with
+        ``contact_height_m``, the lowest corner of its sole is no higher than that above the
+        other sole's (``sole_height_m``, estimated). The force alone also reads a foot's inertia."""
+        params = self.params
+        if foot_force_z_n <= params.contact_force_n:
+            return False
+        return params.contact_height_m is None or sole_height_m <= params.contact_height_m
 
     def landing_was_moved(self, foothold_index: int) -> bool:
         """Whether a prediction moved the foothold ``foothold_index`` (the double support after

@@ -22,6 +22,7 @@ from walker_sim.control.continuous_ds import ContinuousDsReference
 from walker_sim.control.estimator import StateEstimate
 from walker_sim.control.gait_reference import GaitReference, GaitSample
 from walker_sim.control.gravity_feedforward import GravityFeedforward
+from walker_sim.control.late_foot_reach import LateFootReach
 from walker_sim.control.step_adjustment import (
     Adjustment,
     StepAdjuster,
@@ -179,6 +180,10 @@ class WalkingController:
             if params.step_adjustment is not None
             else None
         )
+        reach = params.step_adjustment.late_foot_reach if params.step_adjustment else None
+        self.late_reach = (
+            LateFootReach(reach, params.control_period_s) if reach is not None else None
+        )
 
     @property
     def sample(self) -> GaitSample:
@@ -302,6 +307,9 @@ class WalkingController:
         out.com_command_m[:] = com
         self.com_task.set_target(com, vel)
 
+        reach = self.late_reach
+        if reach is not None and adjuster is not None:
+            self._update_late_reach(reach, adjuster, sample, segment, est)
         # Feet: the stance foot (or both) held on its foothold, the swing foot on its trajectory.
         for foot in range(2):
             task = self.foot_tasks[foot]
@@ -316,6 +324,8 @@ class WalkingController:
                 hold = self.plan.footholds[sample.foot_foothold[foot]]
                 self._foot_position[0:2] = hold.position_xy_m
                 self._foot_position[2] = self.reference.ground_z_m
+                if reach is not None:
+                    self._foot_position[2] -= reach.depth_m[foot]
                 rotation = self._foot_rotation[foot]
                 rotation[:] = _yaw_rotation(hold.yaw_rad)
                 task.set_target_pose(self._foot_position, rotation, self._zero6)
@@ -407,6 +417,7 @@ class WalkingController:
                 segment.index,
                 est.sole_position_m[stance],
                 foot_force_z_n=float(est.foot_force_z_n[stance]),
+                sole_height_m=self._sole_height_m(adjuster, est, stance),
             )
         else:
             adjustment = adjuster.update(
@@ -430,6 +441,7 @@ class WalkingController:
                     if adjuster.params.tilt_clearance
                     else 0.0
                 ),
+                swing_sole_height_m=self._sole_height_m(adjuster, est, sample.swing_foot),
             )
         if adjustment is None:
             return False
@@ -437,6 +449,43 @@ class WalkingController:
         # decaying onto the new plan was tried: the 0.35 BW lateral push then felled eCPT).
         self.apply_plan(adjustment)
         return True
+
+    def _update_late_reach(
+        self,
+        reach: LateFootReach,
+        adjuster: StepAdjuster,
+        sample: GaitSample,
+        segment: Segment,
+        est: StateEstimate,
+    ) -> None:
+        """The late-foot reach (late_foot_reach module) for this tick: the foot that has just
+        landed on the segment's new foothold, and whether each foot is down."""
+        landing = -1
+        if sample.swing_foot < 0 and segment.kind in ("step", "final_stand"):
+            for foot in range(2):
+                if sample.foot_foothold[foot] == segment.index:
+                    landing = foot
+        forces = est.foot_force_z_n
+        down = (
+            adjuster.is_down(float(forces[0]), self._sole_height_m(adjuster, est, 0)),
+            adjuster.is_down(float(forces[1]), self._sole_height_m(adjuster, est, 1)),
+        )
+        reach.update(sample.segment_index, landing, sample.swing_foot, down)
+
+    def _sole_height_m(self, adjuster: StepAdjuster, est: StateEstimate, foot: int) -> float:
+        """Estimated height [m] of the lowest corner of `foot`'s sole above the lowest corner of
+        the other sole, for the adjuster's contact test (0 when ``contact_height_m`` is off).
+        Relative to the other foot, which carries the robot: the kinematic chain's height drift
+        (up to 3 cm on the lawn, where the loaded sole sinks) is common to both."""
+        if adjuster.params.contact_height_m is None:
+            return 0.0
+        feet = self.robot.feet
+        corners = [
+            float(est.sole_position_m[i][2])
+            - sole_corner_drop_m(est.sole_rotation[i], feet[i].sole_half_size_m)
+            for i in (foot, 1 - foot)
+        ]
+        return corners[0] - corners[1]
 
     def apply_plan(self, adjustment: Adjustment) -> None:
         """Walk on a re-planned footstep plan from now on (moved footholds; with step timing

@@ -196,9 +196,8 @@ class StepAdjustmentConfig(StrictModel):
     In traced walks the abrupt descent made the foot's ankle sensor read 30-60 N in the air, and
     the foot was taken for landed there (corrected at stop 38: it had not touched; see
     `contact_height_m`); with 0.15 it lands once, but a robot leaning onto the lower foot strikes
-    early, and
-    on the held-out pushes it keeps as many walks up as the default (docs/step_adjustment.md,
-    "A slower descent of re-planned swings"). Off by default."""
+    early, and on the held-out pushes it keeps as many walks up as the default
+    (docs/step_adjustment.md, "A slower descent of re-planned swings"). Off by default."""
     contact_height_m: Annotated[float, Field(gt=0.0, le=0.1, allow_inf_nan=False)] | None = None
     """A foot counts as down for step adjustment only if its ankle force is over 30 N and the
     estimated lowest corner of its sole is within this height of the other sole's lowest corner

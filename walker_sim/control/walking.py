@@ -465,10 +465,12 @@ class WalkingController:
             for foot in range(2):
                 if sample.foot_foothold[foot] == segment.index:
                     landing = foot
+        corner_z = self._sole_corners_z_m(est)
+        left_above_right = corner_z[0] - corner_z[1]
         forces = est.foot_force_z_n
         down = (
-            adjuster.is_down(float(forces[0]), self._sole_height_m(adjuster, est, 0)),
-            adjuster.is_down(float(forces[1]), self._sole_height_m(adjuster, est, 1)),
+            adjuster.is_down(float(forces[0]), left_above_right),
+            adjuster.is_down(float(forces[1]), -left_above_right),
         )
         reach.update(sample.segment_index, landing, sample.swing_foot, down)
 
@@ -479,13 +481,18 @@ class WalkingController:
         (up to 3 cm on the lawn, where the loaded sole sinks) is common to both."""
         if adjuster.params.contact_height_m is None:
             return 0.0
+        corner_z = self._sole_corners_z_m(est)
+        return corner_z[foot] - corner_z[1 - foot]
+
+    def _sole_corners_z_m(self, est: StateEstimate) -> tuple[float, float]:
+        """Estimated height [m] of the lowest corner of each sole (left, right)."""
         feet = self.robot.feet
-        corners = [
+        left, right = (
             float(est.sole_position_m[i][2])
             - sole_corner_drop_m(est.sole_rotation[i], feet[i].sole_half_size_m)
-            for i in (foot, 1 - foot)
-        ]
-        return corners[0] - corners[1]
+            for i in (0, 1)
+        )
+        return left, right
 
     def apply_plan(self, adjustment: Adjustment) -> None:
         """Walk on a re-planned footstep plan from now on (moved footholds; with step timing

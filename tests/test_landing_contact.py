@@ -26,9 +26,10 @@ def _with_contact_height(text: str, value: str) -> str:
     return text.replace(old, f"step_adjustment: {{enabled: true, contact_height_m: {value}}}")
 
 
-def _landings_in_the_air(run: WalkerRun) -> tuple[list[float], int]:
+def _landings_in_the_air(run: WalkerRun) -> tuple[list[float], int, list[float]]:
     """Run the walk; return the times of 'landed' re-plans made while that foot had no contact
-    with the floor in MuJoCo, and how many 'landed' re-plans there were."""
+    with the floor in MuJoCo, how many 'landed' re-plans there were, and the times of the run's
+    own ``landed_in_the_air`` warnings."""
     controller, data = run.controller, run.data
     adjuster = controller.step_adjuster
     assert adjuster is not None
@@ -59,17 +60,24 @@ def _landings_in_the_air(run: WalkerRun) -> tuple[list[float], int]:
         return out
 
     controller.tick = traced  # type: ignore[method-assign]
-    run.run(None)
+    outcome = run.run(None)
     landed = sum(a.kind == "landed" for a in adjuster.adjustments)
-    return in_air, landed
+    warned = [
+        float(event.split(" s ", 1)[0])
+        for event in outcome.events
+        if event.split(" s ", 1)[1].startswith("landed_in_the_air:")
+    ]
+    return in_air, landed, warned
 
 
 @pytest.mark.slow
 def test_a_foot_read_loaded_in_the_air_is_taken_for_landed_on_the_force_alone() -> None:
     """The fault that ``contact_height_m`` removes, shown on the walk where it was traced."""
     run = prepare_walker_run(load_scenario(WALK))
-    in_air, _ = _landings_in_the_air(run)
+    in_air, _, warned = _landings_in_the_air(run)
     assert 4.765 in in_air
+    # The run warns of each such landing in its log, and of no other.
+    assert warned == in_air
 
 
 @pytest.mark.slow
@@ -77,6 +85,7 @@ def test_with_contact_height_every_landing_is_made_on_the_ground() -> None:
     text = _with_contact_height(WALK.read_text(encoding="utf-8"), "0.02")
     scenario = parse_scenario(text, "contact_height.yaml", "contact_height")
     run = prepare_walker_run(LoadedScenario(scenario, WALK, text))
-    in_air, landed = _landings_in_the_air(run)
+    in_air, landed, warned = _landings_in_the_air(run)
     assert landed >= 1
     assert in_air == []
+    assert warned == []

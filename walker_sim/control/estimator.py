@@ -224,13 +224,7 @@ class GroundTruth:
         total = px = py = 0.0
         for i in range(data.ncon):
             contact = data.contact[i]
-            if self._floor not in (contact.geom1, contact.geom2):
-                continue
-            mujoco.mj_contactForce(model, data, i, self._force)
-            # Normal force on the robot, world z component (frame rows: normal, tangents).
-            f_world = contact.frame.reshape(3, 3).T @ self._force[0:3]
-            sign = 1.0 if contact.geom1 == self._floor else -1.0
-            fz = sign * float(f_world[2])
+            fz = _floor_force_z_n(model, data, i, self._floor, self._force)
             if fz <= 0.0:
                 continue
             total += fz
@@ -246,3 +240,35 @@ class GroundTruth:
             est.zmp_xy_m[0] = px / total
             est.zmp_xy_m[1] = py / total
         return est
+
+
+def _floor_force_z_n(
+    model: mujoco.MjModel, data: mujoco.MjData, i: int, floor_geom_id: int, buf: NDArray[np.float64]
+) -> float:
+    """World-z force [N] of contact `i` on the body touching the floor (0 if the contact is not
+    with the floor); `buf` is a 6-vector scratch for mj_contactForce."""
+    contact = data.contact[i]
+    if floor_geom_id not in (contact.geom1, contact.geom2):
+        return 0.0
+    mujoco.mj_contactForce(model, data, i, buf)
+    # Normal force on the robot, world z component (frame rows: normal, tangents).
+    f_world = contact.frame.reshape(3, 3).T @ buf[0:3]
+    sign = 1.0 if contact.geom1 == floor_geom_id else -1.0
+    return sign * float(f_world[2])
+
+
+def foot_floor_force_z_n(
+    model: mujoco.MjModel, data: mujoco.MjData, floor_geom_id: int, foot_geom_id: int
+) -> float:
+    """World-z force [N] that the floor puts on one foot geom in the simulator now (0: the foot
+    touches nothing); what :class:`GroundTruth` sums per foot."""
+    buf = np.zeros(6)
+    total = 0.0
+    for i in range(data.ncon):
+        contact = data.contact[i]
+        if foot_geom_id not in (contact.geom1, contact.geom2):
+            continue
+        fz = _floor_force_z_n(model, data, i, floor_geom_id, buf)
+        if fz > 0.0:
+            total += fz
+    return total

@@ -11,7 +11,12 @@ from dataclasses import dataclass, field
 import mujoco
 import numpy as np
 
-from walker_sim.control.estimator import GroundTruth, KinematicEstimator, StateEstimate
+from walker_sim.control.estimator import (
+    GroundTruth,
+    KinematicEstimator,
+    StateEstimate,
+    foot_floor_force_z_n,
+)
 from walker_sim.control.late_foot_reach import LateFootReachParams
 from walker_sim.control.run_log import BatchedLog, take_sample
 from walker_sim.control.step_adjustment import StepAdjuster, StepAdjustmentParams
@@ -402,7 +407,7 @@ class WalkerRun:
                     segment=int(held_in.index),
                 )
             if adjuster is not None and len(adjuster.adjustments) > self._adjustments_reported:
-                self._adjustment_events(adjuster)
+                self._adjustment_events(adjuster, est)
                 self._extend_run(controller.plan.duration_s)
             robot.ctrl_from_q_joints(q_target, out=ctrl_to if hold else data.ctrl)
             if tick % self.monitor_every == 0:
@@ -546,7 +551,7 @@ class WalkerRun:
             segment=int(segment.index),
         )
 
-    def _adjustment_events(self, adjuster: StepAdjuster) -> None:
+    def _adjustment_events(self, adjuster: StepAdjuster, est: StateEstimate) -> None:
         for adjustment in adjuster.adjustments[self._adjustments_reported :]:
             x, y = adjustment.landing_xy_m
             dx, dy = adjustment.offset_from_original_xy_m
@@ -573,6 +578,7 @@ class WalkerRun:
                     landing_xy_m=[x, y],
                     moved_xy_m=[mx, my],
                 )
+                self._landed_in_the_air(adjustment.time_s, adjustment.step_index, est)
                 continue
             self._event(
                 adjustment.time_s,
@@ -593,6 +599,31 @@ class WalkerRun:
                 earlier_s=adjustment.earlier_s,
             )
         self._adjustments_reported = len(adjuster.adjustments)
+
+    def _landed_in_the_air(self, t_s: float, step_index: int, est: StateEstimate) -> None:
+        """Warn when the step adjuster took a foot for landed while, in the simulator, it
+        touches nothing: its ankle sensor read the foot's own weight and inertia (a foot brought
+        down hard reads 30-60 N in the air). A check against the simulator, like the fall
+        monitor; the controller does not see it."""
+        foot = 0 if self.controller.plan.footholds[step_index + 1].side == "left" else 1
+        floor_n = foot_floor_force_z_n(
+            self.model, self.data, self.scene.floor_geom_id, self.scene.foot_geom_ids[foot]
+        )
+        if floor_n > 0.0:
+            return
+        side = "left" if foot == 0 else "right"
+        ankle_n = float(est.foot_force_z_n[foot])
+        self._event(
+            t_s,
+            "landed_in_the_air",
+            f"the {side} foot of step {step_index} was taken for landed with {ankle_n:.0f} N at "
+            "its ankle, but it touches nothing in the simulator (the sensor reads the foot's own "
+            "weight and inertia; docs/step_adjustment.md, 'Landing read from the force alone')",
+            "warning",
+            step=step_index,
+            foot=side,
+            ankle_force_z_n=ankle_n,
+        )
 
     def _push_event(self, t_s: float, what: str, push: ScheduledPush) -> None:
         impulse = push.impulse_n_s

@@ -9,12 +9,7 @@ import mujoco
 import numpy as np
 import pytest
 
-from walker_sim.control.estimator import (
-    GroundTruth,
-    KinematicEstimator,
-    StateEstimate,
-    foot_floor_force_z_n,
-)
+from walker_sim.control.estimator import GroundTruth, KinematicEstimator, StateEstimate
 from walker_sim.control.gravity_feedforward import GravityFeedforward
 from walker_sim.control.zmp_control import ZmpController, saturation_target_xy_m
 from walker_sim.core.lipm import lipm_omega_per_s
@@ -84,17 +79,13 @@ def test_foot_floor_force_is_the_ground_truth_per_foot_and_zero_in_the_air(stand
         mujoco.mj_step(model, data)
     truth = GroundTruth(robot, lipm_omega_per_s(0.668), scene.floor_geom_id, scene.foot_geom_ids)
     gt = truth.update(model, data)
-    per_foot = [
-        foot_floor_force_z_n(model, data, scene.floor_geom_id, scene.foot_geom_ids[foot])
-        for foot in range(2)
-    ]
+    per_foot = [truth.foot_floor_force_z_n(model, data, foot) for foot in range(2)]
     np.testing.assert_allclose(per_foot, gt.foot_force_z_n, rtol=0, atol=1e-9)
     assert min(per_foot) > 100.0  # both feet carry the robot
     # Raised 5 cm (the whole robot, so neither foot touches): nothing on either foot.
     data.qpos[2] += 0.05
     mujoco.mj_forward(model, data)
-    floor, feet = scene.floor_geom_id, scene.foot_geom_ids
-    assert [foot_floor_force_z_n(model, data, floor, feet[foot]) for foot in range(2)] == [0, 0]
+    assert [truth.foot_floor_force_z_n(model, data, foot) for foot in range(2)] == [0, 0]
 
 
 def _hold_error(robot, scene, with_feedforward: bool) -> float:

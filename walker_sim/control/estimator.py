@@ -241,6 +241,20 @@ class GroundTruth:
             est.zmp_xy_m[1] = py / total
         return est
 
+    def foot_floor_force_z_n(self, model: mujoco.MjModel, data: mujoco.MjData, foot: int) -> float:
+        """World-z force [N] that the floor puts on foot ``foot`` (0 left, 1 right) now: the
+        per-foot sum of :meth:`update`, without the rest of it (0: the foot touches nothing)."""
+        geom = self._foot_geoms[foot]
+        total = 0.0
+        for i in range(data.ncon):
+            contact = data.contact[i]
+            if geom not in (contact.geom1, contact.geom2):
+                continue
+            fz = _floor_force_z_n(model, data, i, self._floor, self._force)
+            if fz > 0.0:
+                total += fz
+        return total
+
 
 def _floor_force_z_n(
     model: mujoco.MjModel, data: mujoco.MjData, i: int, floor_geom_id: int, buf: NDArray[np.float64]
@@ -255,20 +269,3 @@ def _floor_force_z_n(
     f_world = contact.frame.reshape(3, 3).T @ buf[0:3]
     sign = 1.0 if contact.geom1 == floor_geom_id else -1.0
     return sign * float(f_world[2])
-
-
-def foot_floor_force_z_n(
-    model: mujoco.MjModel, data: mujoco.MjData, floor_geom_id: int, foot_geom_id: int
-) -> float:
-    """World-z force [N] that the floor puts on one foot geom in the simulator now (0: the foot
-    touches nothing); what :class:`GroundTruth` sums per foot."""
-    buf = np.zeros(6)
-    total = 0.0
-    for i in range(data.ncon):
-        contact = data.contact[i]
-        if foot_geom_id not in (contact.geom1, contact.geom2):
-            continue
-        fz = _floor_force_z_n(model, data, i, floor_geom_id, buf)
-        if fz > 0.0:
-            total += fz
-    return total

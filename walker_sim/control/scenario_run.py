@@ -11,12 +11,7 @@ from dataclasses import dataclass, field
 import mujoco
 import numpy as np
 
-from walker_sim.control.estimator import (
-    GroundTruth,
-    KinematicEstimator,
-    StateEstimate,
-    foot_floor_force_z_n,
-)
+from walker_sim.control.estimator import GroundTruth, KinematicEstimator, StateEstimate
 from walker_sim.control.late_foot_reach import LateFootReachParams
 from walker_sim.control.run_log import BatchedLog, take_sample
 from walker_sim.control.step_adjustment import StepAdjuster, StepAdjustmentParams
@@ -606,10 +601,7 @@ class WalkerRun:
         down hard reads 30-60 N in the air). A check against the simulator, like the fall
         monitor; the controller does not see it."""
         foot = 0 if self.controller.plan.footholds[step_index + 1].side == "left" else 1
-        floor_n = foot_floor_force_z_n(
-            self.model, self.data, self.scene.floor_geom_id, self.scene.foot_geom_ids[foot]
-        )
-        if floor_n > 0.0:
+        if self.truth.foot_floor_force_z_n(self.model, self.data, foot) > 0.0:
             return
         side = "left" if foot == 0 else "right"
         ankle_n = float(est.foot_force_z_n[foot])

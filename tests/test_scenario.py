@@ -316,3 +316,16 @@ def test_a_missing_or_broken_robot_file_is_refused_at_load(tmp_path: Path) -> No
     (tmp_path / "robot.xml").write_text("<mujoco><nonsense/></mujoco>")
     with pytest.raises(ScenarioError, match=r"walker\.mjcf: cannot load the robot model .*XML"):
         load_scenario(path)
+
+
+def test_a_reach_depth_without_its_speed_is_refused_not_ignored() -> None:
+    text = MINIMAL.replace("model: lipm", "model: walker") + (
+        "controller:\n  step_adjustment:\n    enabled: true\n    late_foot_reach_max_m: 0.02\n"
+    )
+    assert _error(text) == (
+        "s.yaml:6:3: controller.step_adjustment: late_foot_reach_max_m (0.02) needs "
+        "late_foot_reach_m_s (the reach is off without its speed)"
+    )
+    # The default depth, written out as a sweep case writes its whole block, is no error.
+    fine = text.replace("0.02", "0.04")
+    assert parse_scenario(fine, "s.yaml").controller.step_adjustment.late_foot_reach_max_m == 0.04

@@ -226,6 +226,14 @@ class StepAdjustmentConfig(StrictModel):
                 f"min_step_width_m ({self.min_step_width_m}) must not exceed "
                 f"max_step_width_m ({self.max_step_width_m})"
             )
+        fields = type(self).model_fields
+        for limit, switch, what in (
+            ("late_foot_reach_max_m", "late_foot_reach_m_s", "the reach is off without its speed"),
+        ):
+            # A limit at its default is no error: sweep cases write out their whole block.
+            value = getattr(self, limit)
+            if getattr(self, switch) is None and value != fields[limit].default:
+                raise ValueError(f"{limit} ({value}) needs {switch} ({what})")
         if self.max_extra_steps and not self.enabled:
             raise ValueError(
                 f"max_extra_steps ({self.max_extra_steps}) needs enabled: true (the extra steps "

@@ -214,6 +214,19 @@ class StepAdjustmentConfig(StrictModel):
     ground."""
     late_foot_reach_max_m: Annotated[float, Field(gt=0.0, le=0.1, allow_inf_nan=False)] = 0.04
     """How far below the ground a late foot's target may go [m] (with `late_foot_reach_m_s`)."""
+    swing_lift_gain: Annotated[float, Field(gt=0.0, le=20.0, allow_inf_nan=False)] | None = None
+    """A swing foot whose estimated lowest sole corner is below its reference height (above the
+    stance sole's lowest corner) has its IK target raised by this gain times the shortfall, at
+    most `swing_lift_max_m`, never lowered, fading out as the reference comes down (e.g. 2).
+    The IK runs upright, and a leaning robot's swing leg carries the foot down: in held-out
+    walks that stepping lost, the swing foot struck the ground in mid swing 2-5 cm before its
+    re-planned reference came down (docs/step_adjustment.md, "A swing foot lifted by its
+    shortfall"). Only with `enabled`. Null (the default): the target is the reference. Off by
+    default: on the held-out pushes it keeps 4 of the 9 walks that stepping loses against
+    fixed footholds and loses 4 others, and one IHMC-style lateral CPT push toward the swinging
+    foot and one shipped stepping walk that stay up fall with it."""
+    swing_lift_max_m: Annotated[float, Field(gt=0.0, le=0.1, allow_inf_nan=False)] = 0.05
+    """The largest lift of a swing foot's target [m] (with `swing_lift_gain`)."""
     max_extra_steps: Annotated[int, Field(ge=0, le=20, multiple_of=2)] = 0
     """End of the walk (needs `enabled`): when the CP runs away outside the final support, add a
     capture step towards it and a step that brings the other foot beside (two steps each time),
@@ -229,6 +242,7 @@ class StepAdjustmentConfig(StrictModel):
         fields = type(self).model_fields
         for limit, switch, what in (
             ("late_foot_reach_max_m", "late_foot_reach_m_s", "the reach is off without its speed"),
+            ("swing_lift_max_m", "swing_lift_gain", "the lift is off without its gain"),
         ):
             # A limit at its default is no error: sweep cases write out their whole block.
             value = getattr(self, limit)

@@ -15,6 +15,7 @@ from walker_sim.control.estimator import GroundTruth, KinematicEstimator, StateE
 from walker_sim.control.late_foot_reach import LateFootReachParams
 from walker_sim.control.run_log import BatchedLog, take_sample
 from walker_sim.control.step_adjustment import StepAdjuster, StepAdjustmentParams
+from walker_sim.control.swing_lift import SwingLiftParams
 from walker_sim.control.touchdown_delay import TouchdownDelays
 from walker_sim.control.walking import WalkingController, WalkingParams, initial_q_pin
 from walker_sim.core.footsteps import Foothold, FootstepPlan, default_footholds, plan_from_footholds
@@ -150,6 +151,11 @@ def step_adjustment_params(
         predict=config.enabled,
         adapt_timing=config.adapt_timing,
         tilt_clearance=config.tilt_clearance,
+        swing_lift=(
+            SwingLiftParams(config.swing_lift_gain, config.swing_lift_max_m)
+            if config.enabled and config.swing_lift_gain is not None
+            else None
+        ),
         min_retimed_time_left_s=config.min_retimed_time_left_s,
         max_swing_speed_m_s=config.max_swing_speed_m_s,
         max_replanned_swing_speed_m_s=config.max_replanned_swing_speed_m_s,

@@ -111,6 +111,7 @@ from numpy.typing import NDArray
 from walker_sim.control.extra_steps import capture_prediction_xy_m, recovery_plan
 from walker_sim.control.late_foot_reach import LateFootReachParams
 from walker_sim.control.swing import SwingTrajectory, quintic_coefficients
+from walker_sim.control.swing_lift import SwingLiftParams
 from walker_sim.core.footsteps import Foothold, FootstepPlan, replanned
 from walker_sim.core.zmp import SupportPolygon, foot_rectangle_xy_m
 from walker_sim.errors import InputError
@@ -150,6 +151,9 @@ class StepAdjustmentParams:
     # A re-planned swing holds the lowest corner of its sole, not its centre, at the clearance:
     # the clearance grows by how far the measured tilt of the swing sole drops that corner.
     tilt_clearance: bool = False
+    # The swing foot's target lifted by its measured shortfall below the reference (swing_lift;
+    # None: off).
+    swing_lift: SwingLiftParams | None = None
     landed_swing_settle_s: float = 0.10  # the same, for a swing re-planned to where a foot landed
     # A foot down early (loaded in the second half of its swing) is held where it stands, on the
     # ground, for the rest of its swing; False: that rest is re-planned to its landing point like

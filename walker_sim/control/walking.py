@@ -29,6 +29,7 @@ from walker_sim.control.step_adjustment import (
     StepAdjustmentParams,
     sole_corner_drop_m,
 )
+from walker_sim.control.swing_lift import SwingLiftParams, swing_lift_m
 from walker_sim.control.zmp_control import ZmpController, saturation_target_xy_m
 from walker_sim.core.capture_point import (
     LawSpec,
@@ -157,6 +158,7 @@ class WalkingController:
         self._eq9_target = np.zeros(2)
         self._eq9_wanted = np.zeros(2)
         self._foot_position = np.zeros(3)
+        self._lifted_swing_m = np.zeros(3)  # the swing foot's target with swing_lift
         self._foot_velocity = np.zeros(6)
         self._foot_rotation = [np.eye(3), np.eye(3)]
         self._zero6 = np.zeros(6)
@@ -319,7 +321,13 @@ class WalkingController:
                 self._foot_velocity[0:3] = sample.swing_velocity_m_s
                 self._foot_velocity[3:5] = 0.0
                 self._foot_velocity[5] = sample.swing_yaw_rate_rad_s
-                task.set_target_pose(sample.swing_position_m, rotation, self._foot_velocity)
+                position = sample.swing_position_m
+                lift = None if adjuster is None else adjuster.params.swing_lift
+                if lift is not None:
+                    position = self._lifted_swing_m
+                    position[:] = sample.swing_position_m
+                    position[2] += self._swing_lift_m(lift, segment.index, sample, est)
+                task.set_target_pose(position, rotation, self._foot_velocity)
             else:
                 hold = self.plan.footholds[sample.foot_foothold[foot]]
                 self._foot_position[0:2] = hold.position_xy_m
@@ -483,6 +491,19 @@ class WalkingController:
             return 0.0
         corner_z = self._sole_corners_z_m(est)
         return corner_z[foot] - corner_z[1 - foot]
+
+    def _swing_lift_m(
+        self, params: SwingLiftParams, step_index: int, sample: GaitSample, est: StateEstimate
+    ) -> float:
+        """How far to raise the swing foot's target above its reference [m] (swing_lift)."""
+        foot = sample.swing_foot
+        corner_z = self._sole_corners_z_m(est)
+        return swing_lift_m(
+            params,
+            float(sample.swing_position_m[2]) - self.reference.ground_z_m,
+            corner_z[foot] - corner_z[1 - foot],
+            0.6 * self.reference.swing_of(step_index).height_m,
+        )
 
     def _sole_corners_z_m(self, est: StateEstimate) -> tuple[float, float]:
         """Estimated height [m] of the lowest corner of each sole (left, right)."""

@@ -7,6 +7,7 @@ import math
 import numpy as np
 import pytest
 
+from walker_sim.control.step_adjustment import sole_corner_drop_m
 from walker_sim.control.swing_lift import SwingLiftParams, swing_lift_m
 from walker_sim.errors import InputError
 from walker_sim.scenario import LoadedScenario, StepAdjustmentConfig, parse_scenario
@@ -76,8 +77,9 @@ expect: {fall: false}
 """
 
 
-def _swing_targets(text: str) -> tuple[np.ndarray, object]:
-    """Per tick of single support: (reference z, IK target z, lift from the estimate)."""
+def _swing_targets(text: str) -> np.ndarray:
+    """Per tick of single support: (reference z, IK target z, lift from the estimate), the
+    lift's sole heights taken here from the estimated sole poses and the sole sizes."""
     from walker_sim.control.scenario_run import prepare_walker_run
 
     run = prepare_walker_run(LoadedScenario(parse_scenario(text, "s.yaml", "s"), None, text))
@@ -93,8 +95,11 @@ def _swing_targets(text: str) -> tuple[np.ndarray, object]:
             params = controller.step_adjuster.params.swing_lift  # type: ignore[union-attr]
             z_ref = float(sample.swing_position_m[2])
             target = float(controller.foot_tasks[foot].target_position_in_world[2])
-            corners = controller._sole_corners_z_m(est)
-            segment = controller.plan.segments[sample.segment_index]
+            corners = [
+                float(est.sole_position_m[i][2])
+                - sole_corner_drop_m(est.sole_rotation[i], run.robot.feet[i].sole_half_size_m)
+                for i in (0, 1)
+            ]
             lift = (
                 0.0
                 if params is None
@@ -102,24 +107,24 @@ def _swing_targets(text: str) -> tuple[np.ndarray, object]:
                     params,
                     z_ref - controller.reference.ground_z_m,
                     corners[foot] - corners[1 - foot],
-                    0.6 * controller.reference.swing_of(segment.index).height_m,
+                    CLEAR,
                 )
             )
             rows.append((z_ref, target, lift))
         return q
 
     controller.tick = recording_tick  # type: ignore[method-assign]
-    outcome = run.run(None)
-    return np.array(rows), outcome
+    run.run(None)
+    return np.array(rows)
 
 
 @pytest.mark.slow
 def test_the_swing_target_is_the_reference_plus_the_lift_of_the_estimated_shortfall() -> None:
-    rows, _ = _swing_targets(_PUSHED_STEP % ", swing_lift_gain: 2")
+    rows = _swing_targets(_PUSHED_STEP % ", swing_lift_gain: 2")
     assert len(rows) > 500
     z_ref, target, lift = rows.T
     np.testing.assert_allclose(target - z_ref, lift, atol=1e-12)
     assert lift.max() > 0.005  # the pushed swing falls short of its reference and is lifted
     assert lift.max() <= 0.05 + 1e-12
-    rows_off, _ = _swing_targets(_PUSHED_STEP % "")
+    rows_off = _swing_targets(_PUSHED_STEP % "")
     np.testing.assert_array_equal(rows_off[:, 1], rows_off[:, 0])  # off: the reference itself

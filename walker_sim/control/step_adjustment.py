@@ -465,6 +465,10 @@ def sole_corner_drop_m(rotation: NDArray[np.float64], half_size_m: NDArray[np.fl
     )
 
 
+#: A re-planned swing holds its sole at least this fraction of the swing height up until it
+#: comes down (:func:`replanned_swing`).
+REPLAN_CLEARANCE_FRACTION = 0.6
+
 #: Samples of the re-planned swing's speed profile in :func:`speed_limited_target`.
 SPEED_SAMPLES = 41
 
@@ -546,7 +550,7 @@ def replanned_swing(
         np.asarray(end_xy_yaw, dtype=float),
         arrival,
     )
-    clearance = 0.6 * swing.height_m if clearance_m is None else clearance_m
+    clearance = REPLAN_CLEARANCE_FRACTION * swing.height_m if clearance_m is None else clearance_m
     z_abs, dz0 = swing.height(time_s)
     z0, ddz0 = z_abs - swing.ground_z_m, swing.height_acceleration(time_s)
     z_hold = max(z0, clearance)
@@ -770,7 +774,7 @@ class StepAdjuster:
                 np.array([*landing.position_xy_m, landing.yaw_rad]),
                 self.params.swing_settle_s,
                 clearance_m=(
-                    0.6 * swing.height_m + max(swing_sole_drop_m, 0.0)
+                    REPLAN_CLEARANCE_FRACTION * swing.height_m + max(swing_sole_drop_m, 0.0)
                     if params.tilt_clearance
                     else None
                 ),

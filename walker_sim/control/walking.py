@@ -24,6 +24,7 @@ from walker_sim.control.gait_reference import GaitReference, GaitSample
 from walker_sim.control.gravity_feedforward import GravityFeedforward
 from walker_sim.control.late_foot_reach import LateFootReach
 from walker_sim.control.step_adjustment import (
+    REPLAN_CLEARANCE_FRACTION,
     Adjustment,
     StepAdjuster,
     StepAdjustmentParams,
@@ -489,6 +490,10 @@ class WalkingController:
         (up to 3 cm on the lawn, where the loaded sole sinks) is common to both."""
         if adjuster.params.contact_height_m is None:
             return 0.0
+        return self._sole_above_other_m(est, foot)
+
+    def _sole_above_other_m(self, est: StateEstimate, foot: int) -> float:
+        """Estimated height [m] of the lowest corner of `foot`'s sole above the other sole's."""
         corner_z = self._sole_corners_z_m(est)
         return corner_z[foot] - corner_z[1 - foot]
 
@@ -496,13 +501,11 @@ class WalkingController:
         self, params: SwingLiftParams, step_index: int, sample: GaitSample, est: StateEstimate
     ) -> float:
         """How far to raise the swing foot's target above its reference [m] (swing_lift)."""
-        foot = sample.swing_foot
-        corner_z = self._sole_corners_z_m(est)
         return swing_lift_m(
             params,
             float(sample.swing_position_m[2]) - self.reference.ground_z_m,
-            corner_z[foot] - corner_z[1 - foot],
-            0.6 * self.reference.swing_of(step_index).height_m,
+            self._sole_above_other_m(est, sample.swing_foot),
+            REPLAN_CLEARANCE_FRACTION * self.reference.swing_of(step_index).height_m,
         )
 
     def _sole_corners_z_m(self, est: StateEstimate) -> tuple[float, float]:

@@ -13,6 +13,7 @@ from walker_sim.analysis.held_out import (
     GAIT,
     GAIT_PARAMS,
     HeldOutPush,
+    compare_scales,
     draw_pushes,
     held_out_cases,
     parse_controller_options,
@@ -263,6 +264,11 @@ def test_cli_runs_a_set_and_resumes(tmp_path: Path) -> None:
     assert tilted.exit_code == 0 and "2 cases: 1 run, 1 reused" in tilted.output
     assert "tilt_clearance: true" in (out / "cases" / f"{ids[1]}.yaml").read_text()
     assert "tilt_clearance" not in (out / "cases" / f"{ids[0]}.yaml").read_text()
+    # A second force scale runs its two walks and reuses the drawn push's (the same case ids).
+    scaled = CliRunner().invoke(app, [*args, "--force-scale", "1", "--force-scale", "0.9"])
+    assert scaled.exit_code == 0 and "4 cases: 2 run, 2 reused" in scaled.output
+    assert "| 0.9 | 1 |" in scaled.output and "| 1 | 1 |" in scaled.output
+    assert (out / "cases" / "2037_h00_ecpt_lawn_x0.9_stepping.yaml").exists()
 
 
 @pytest.mark.parametrize(
@@ -290,3 +296,85 @@ def test_cli_refuses_a_bad_controller_option_before_running(tmp_path: Path) -> N
     assert result.exit_code == 2, result.output
     assert "--controller 'lateral=cpt': 'lateral' is not a setting of controller" in result.output
     assert not (tmp_path / "results.csv").exists() and not (tmp_path / "cases").exists()
+
+
+def test_a_scaled_push_scales_its_drawn_force_and_keeps_the_rest() -> None:
+    push = draw_pushes(2037)[21]  # (-131.4, 89.9) N
+    scaled = push.scaled(0.95)
+    assert scaled.force_xy_n == (-124.8, 85.4)  # rounded to 0.1 N as drawn
+    assert scaled.force_scale == 0.95 and scaled.drawn_name == push.name == "2037_h21_cps_lawn"
+    assert scaled.name == "2037_h21_cps_lawn_x0.95"
+    assert (scaled.law, scaled.ground, scaled.duration_s, scaled.step, scaled.phase) == (
+        push.law,
+        push.ground,
+        push.duration_s,
+        push.step,
+        push.phase,
+    )
+    assert "(-124.8, 85.4) N (0.95 x the drawn force)" in scaled.describe()
+    ankle, stepping = held_out_cases([scaled])
+    assert ankle.case_id == "2037_h21_cps_lawn_x0.95_ankle"
+    (p,) = parse_scenario(stepping.text, "scaled.yaml").pushes
+    assert p.force_n == (-124.8, 85.4, 0.0)
+    assert stepping.force_n == pytest.approx(scaled.force_n)
+    # A push at 1 x is the drawn one, so a set at the drawn forces keeps its case ids.
+    assert push.scaled(1.0) == push
+
+
+@pytest.mark.parametrize("factor", [0.0, -1.0, float("nan"), float("inf")])
+def test_a_bad_force_scale_is_refused(factor: float) -> None:
+    with pytest.raises(InputError, match="a force scale is a number > 0"):
+        draw_pushes(2037)[21].scaled(factor)
+
+
+def test_a_scaled_push_is_not_scaled_again() -> None:
+    with pytest.raises(InputError, match="scaled already"):
+        draw_pushes(2037)[21].scaled(0.9).scaled(0.9)
+
+
+def test_saves_and_losses_are_compared_over_force_scales() -> None:
+    drawn = [HeldOutPush(1, i, "cps", "rigid", (50.0, 0.0), 0.2, 3, 0.5) for i in range(5)]
+    scales = (0.9, 1.0, 1.1)
+    pushes = [p.scaled(s) for s in scales for p in drawn]
+    # (ankle falls, stepping falls) per push and scale.
+    outcomes = {
+        0: [(True, False), (True, False), (True, False)],  # saved at every scale
+        1: [(False, True), (False, True), (False, True)],  # lost at every scale
+        2: [(False, False), (False, True), (True, False)],  # lost at 1 only: an accident
+        3: [(False, True), (False, True), (False, False)],  # lost at two of three
+        4: [(True, True), (True, False), (True, False)],  # saved at two of three
+    }
+    rows = []
+    for p in pushes:
+        ankle_fell, stepping_fell = outcomes[p.index][scales.index(p.force_scale)]
+        rows.append(_row(f"{p.name}_ankle", fell=ankle_fell, arrived=True))
+        rows.append(_row(f"{p.name}_stepping", fell=stepping_fell, arrived=True))
+    c = compare_scales(pushes, rows)
+    assert c.scales == scales and c.pushes == 5
+    assert c.saved_at_every_scale == ("1_h00_cps_rigid",)
+    assert c.lost_at_every_scale == ("1_h01_cps_rigid",)
+    assert c.stepping_up_at_more_scales == ("1_h00_cps_rigid", "1_h04_cps_rigid")
+    assert c.stepping_up_at_fewer_scales == ("1_h01_cps_rigid", "1_h03_cps_rigid")
+    text = summary_markdown(pushes, rows)
+    assert text.startswith("At the drawn forces:\n")
+    assert "| all |" not in text  # one seed
+    assert "| 1 | 5 | 3 (3) | 2 (2) | 2 | 3 |" in text  # at 1 x: push 2 counts as lost
+    assert "| 0.9 | 5 | 3 (3) | 2 (2) | 1 | 2 |" in text
+    assert "| 1.1 | 5 | 2 (2) | 4 (4) | 3 | 1 |" in text
+    assert "saved at every scale 1, lost at every scale 1" in text
+    assert "at more scales than fixed footholds in 2, at fewer in 2" in text
+    assert "- 1_h03_cps_rigid" in text.split("Stepping up at fewer scales")[1]
+    # A missing row leaves its push out of the comparison, not counted as a fall.
+    c = compare_scales(pushes, [r for r in rows if r["case_id"] != "1_h01_cps_rigid_x1.1_ankle"])
+    assert c.pushes == 4 and c.lost_at_every_scale == ()
+    assert summary_markdown(drawn, rows).startswith("| seed |")  # one scale: as before
+
+
+def test_cli_refuses_a_repeated_force_scale_before_running(tmp_path: Path) -> None:
+    args = ["held-out", "--seed", "5", "--force-scale", "1", "--force-scale", "1.0"]
+    result = CliRunner().invoke(app, [*args, "--out", str(tmp_path)])
+    assert result.exit_code == 2 and "--force-scale repeats a value: [1.0, 1.0]" in result.output
+    args = ["held-out", "--seed", "5", "--force-scale", "0", "--out", str(tmp_path)]
+    result = CliRunner().invoke(app, args)
+    assert result.exit_code == 2 and "a force scale is a number > 0, got 0.0" in result.output
+    assert not (tmp_path / "results.csv").exists()

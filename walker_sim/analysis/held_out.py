@@ -23,6 +23,7 @@ Dask, and writes ``results.csv`` and ``cases/<id>.yaml`` as a sweep does.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -101,6 +102,24 @@ class HeldOutPush:
     duration_s: float
     step: int
     phase: float
+    force_scale: float = 1.0
+    """The drawn force times this (:meth:`scaled`); 1 for the push as drawn."""
+
+    def scaled(self, factor: float) -> HeldOutPush:
+        """The same push with its drawn force times `factor` (x and y rounded to 0.1 N, as
+        drawn), to see whether an outcome holds for nearby forces."""
+        if self.force_scale != 1.0:
+            raise InputError(f"push {self.name} is scaled already; scale the drawn push")
+        if not (math.isfinite(factor) and factor > 0.0):
+            raise InputError(f"a force scale is a number > 0, got {factor}")
+        fx, fy = self.force_xy_n
+        force_xy_n = (round(fx * factor, 1) + 0.0, round(fy * factor, 1) + 0.0)
+        return dataclasses.replace(self, force_xy_n=force_xy_n, force_scale=factor)
+
+    @property
+    def drawn_name(self) -> str:
+        """The name of the push as drawn (the same at every force scale)."""
+        return f"{self.seed}_h{self.index:02d}_{self.law}_{self.ground}"
 
     @property
     def force_n(self) -> float:
@@ -126,13 +145,17 @@ class HeldOutPush:
 
     @property
     def name(self) -> str:
-        return f"{self.seed}_h{self.index:02d}_{self.law}_{self.ground}"
+        """:attr:`drawn_name`, with ``_x<scale>`` after it for a scaled force."""
+        if self.force_scale == 1.0:
+            return self.drawn_name
+        return f"{self.drawn_name}_x{self.force_scale:g}"
 
     def describe(self) -> str:
         fx, fy = self.force_xy_n
+        scale = "" if self.force_scale == 1.0 else f" ({self.force_scale:g} x the drawn force)"
         return (
             f"{LAW_NAMES[self.law]}, "
-            f"{self.ground}, ({fx:g}, {fy:g}) N for {self.duration_s:g} s from "
+            f"{self.ground}, ({fx:g}, {fy:g}) N{scale} for {self.duration_s:g} s from "
             f"phase {self.phase:g} of step {self.step}"
         )
 
@@ -389,9 +412,118 @@ def _breakdown_table(pushes: Sequence[HeldOutPush], rows: Sequence[Mapping[str, 
     return lines
 
 
+@dataclass(frozen=True)
+class ScaleComparison:
+    """Each drawn push over several force scales (:meth:`HeldOutPush.scaled`): whether stepping's
+    save or loss at the drawn force holds at the nearby ones. Outcomes near a fall are not
+    monotone in the force, so one walk's save or loss can be an accident of its exact force.
+    Names are :attr:`HeldOutPush.drawn_name`; only pushes with both rows at every scale count."""
+
+    scales: tuple[float, ...]
+    pushes: int
+    saved_at_every_scale: tuple[str, ...]
+    lost_at_every_scale: tuple[str, ...]
+    stepping_up_at_more_scales: tuple[str, ...]
+    """Pushes whose stepping walk stays up at more of the scales than its fixed-foothold walk."""
+    stepping_up_at_fewer_scales: tuple[str, ...]
+
+
+def compare_scales(
+    pushes: Sequence[HeldOutPush], rows: Sequence[Mapping[str, str]]
+) -> ScaleComparison:
+    """:class:`ScaleComparison` of `pushes` (every drawn push at each of its scales) in `rows`."""
+    by_id = {row["case_id"]: row for row in rows}
+    scales = tuple(sorted({p.force_scale for p in pushes}))
+    by_drawn: dict[str, dict[float, HeldOutPush]] = {}
+    for push in pushes:
+        by_drawn.setdefault(push.drawn_name, {})[push.force_scale] = push
+    complete = 0
+    saved, lost, more, fewer = [], [], [], []
+    for drawn, at_scale in by_drawn.items():
+        ups: dict[str, list[bool]] = {mode: [] for mode in MODES}
+        for scale in scales:
+            for mode in MODES:
+                at = at_scale.get(scale)
+                row = by_id.get(f"{at.name}_{mode}") if at is not None else None
+                if row is not None:
+                    ups[mode].append(row["fell"] == "false")
+        ankle, stepping = ups["ankle"], ups["stepping"]
+        if len(ankle) == len(stepping) == len(scales):
+            complete += 1
+            if all(s and not a for a, s in zip(ankle, stepping, strict=True)):
+                saved.append(drawn)
+            if all(a and not s for a, s in zip(ankle, stepping, strict=True)):
+                lost.append(drawn)
+            if sum(stepping) > sum(ankle):
+                more.append(drawn)
+            if sum(stepping) < sum(ankle):
+                fewer.append(drawn)
+    return ScaleComparison(
+        scales=scales,
+        pushes=complete,
+        saved_at_every_scale=tuple(saved),
+        lost_at_every_scale=tuple(lost),
+        stepping_up_at_more_scales=tuple(more),
+        stepping_up_at_fewer_scales=tuple(fewer),
+    )
+
+
+def _scale_label(scale: float) -> str:
+    return "the drawn forces" if scale == 1.0 else f"{scale:g} x the drawn forces"
+
+
+def _scales_section(pushes: Sequence[HeldOutPush], rows: Sequence[Mapping[str, str]]) -> list[str]:
+    scales = sorted({p.force_scale for p in pushes})
+    lines = [
+        "",
+        "By force scale (every drawn push at each scale):",
+        "",
+        "| force scale | pushes | fixed footholds: up (arrive) | stepping: up (arrive) "
+        "| saved | lost |",
+        "|---|---|---|---|---|---|",
+    ]
+    for scale in scales:
+        t = tally([p for p in pushes if p.force_scale == scale], rows)
+        lines.append(
+            f"| {scale:g} | {t.pushes - len(t.incomplete)} | {t.ankle_up} ({t.ankle_arrived}) | "
+            f"{t.stepping_up} ({t.stepping_arrived}) | {len(t.saved)} | {len(t.lost)} |"
+        )
+    c = compare_scales(pushes, rows)
+    listed = ", ".join(f"{s:g}" for s in c.scales)
+    lines += [
+        "",
+        f"Over the scales {listed}, of {c.pushes} drawn pushes with every walk run: "
+        f"saved at every scale {len(c.saved_at_every_scale)}, lost at every scale "
+        f"{len(c.lost_at_every_scale)}; stepping stays up at more scales than fixed footholds "
+        f"in {len(c.stepping_up_at_more_scales)}, at fewer in "
+        f"{len(c.stepping_up_at_fewer_scales)}.",
+    ]
+    for title, names in (
+        ("Lost at every scale", c.lost_at_every_scale),
+        ("Stepping up at fewer scales than fixed footholds", c.stepping_up_at_fewer_scales),
+    ):
+        if names:
+            lines += ["", f"{title}:", "", *(f"- {name}" for name in names)]
+    return lines
+
+
 def summary_markdown(pushes: Sequence[HeldOutPush], rows: Sequence[Mapping[str, str]]) -> str:
     """A table per seed and in all, and one by law, by ground and by push direction: walks
-    that stay up (of them, arrive), saves and losses."""
+    that stay up (of them, arrive), saves and losses. With pushes at several force scales,
+    those tables are of the drawn forces (or of the lowest scale, if 1 is not among them),
+    followed by a table per scale and :func:`compare_scales`."""
+    scales = sorted({p.force_scale for p in pushes})
+    if len(scales) > 1:
+        main = 1.0 if 1.0 in scales else scales[0]
+        lines = [f"At {_scale_label(main)}:", ""]
+        lines += _main_tables([p for p in pushes if p.force_scale == main], rows)
+        lines += _scales_section(pushes, rows)
+    else:
+        lines = _main_tables(pushes, rows)
+    return "\n".join(lines) + "\n"
+
+
+def _main_tables(pushes: Sequence[HeldOutPush], rows: Sequence[Mapping[str, str]]) -> list[str]:
     seeds = sorted({p.seed for p in pushes})
     tallies = [tally(pushes, rows, s) for s in seeds]
     if len(seeds) > 1:
@@ -418,4 +550,4 @@ def summary_markdown(pushes: Sequence[HeldOutPush], rows: Sequence[Mapping[str, 
     if everything.incomplete:
         lines += ["", f"Without both results ({len(everything.incomplete)}): rerun to retry."]
         lines += [f"- {name}" for name in everything.incomplete]
-    return "\n".join(lines) + "\n"
+    return lines

@@ -56,6 +56,14 @@ def register(app: typer.Typer) -> None:
                 "adjustment are the set's own.",
             ),
         ] = None,
+        force_scale: Annotated[
+            list[float] | None,
+            typer.Option(
+                help="Run every push with its drawn force times this (repeat for several, e.g. "
+                "0.95, 1 and 1.05; default 1, the drawn push). With several, the summary adds a "
+                "table per scale and the saves and losses that hold at every scale.",
+            ),
+        ] = None,
         workers: WorkersOption = None,
         dask: DaskOption = None,
     ) -> None:
@@ -75,11 +83,14 @@ def register(app: typer.Typer) -> None:
         from walker_sim.sweep.execute import run_cases
 
         workers = resolve_workers(workers, dask)
-        if len(set(seed)) != len(seed):
-            typer.echo(f"error: --seed repeats a value: {sorted(seed)}", err=True)
-            raise typer.Exit(EXIT_INPUT)
+        scales = sorted(force_scale or [1.0])
+        for flag, values in (("--seed", seed), ("--force-scale", scales)):
+            if len(set(values)) != len(values):
+                typer.echo(f"error: {flag} repeats a value: {sorted(values)}", err=True)
+                raise typer.Exit(EXIT_INPUT)
         try:
-            pushes = [p for s in seed for p in draw_pushes(s, count)]
+            drawn = [p for s in seed for p in draw_pushes(s, count)]
+            pushes = [p if f == 1.0 else p.scaled(f) for f in scales for p in drawn]
             options = parse_stepping_options(stepping or [])
             controller_options = parse_controller_options(controller or [])
         except InputError as exc:

@@ -363,10 +363,13 @@ def test_saves_and_losses_are_compared_over_force_scales() -> None:
     assert "| 1.1 | 5 | 2 (2) | 4 (4) | 3 | 1 |" in text
     assert "saved at every scale 1, lost at every scale 1" in text
     assert "at more scales than fixed footholds in 2, at fewer in 2" in text
-    assert "- 1_h03_cps_rigid" in text.split("Stepping up at fewer scales")[1]
+    assert c.outcomes["1_h02_cps_rigid"] == ("AAF", "AFA")  # fixed footholds, stepping
+    assert c.outcomes["1_h00_cps_rigid"] == ("FFF", "AAA")
+    fewer = text.split("Stepping up at fewer scales")[1]
+    assert "- 1_h03_cps_rigid: fixed footholds AAA, stepping FFA" in fewer
     # A missing row leaves its push out of the comparison, not counted as a fall.
     c = compare_scales(pushes, [r for r in rows if r["case_id"] != "1_h01_cps_rigid_x1.1_ankle"])
-    assert c.pushes == 4 and c.lost_at_every_scale == ()
+    assert c.pushes == 4 and c.lost_at_every_scale == () and "1_h01_cps_rigid" not in c.outcomes
     assert summary_markdown(drawn, rows).startswith("| seed |")  # one scale: as before
 
 

@@ -19,6 +19,10 @@ same folder reuses them. ``controller_options`` (``--controller KEY=VALUE``) set
 option with itself on and off in another folder. The cases run through the sweep engine
 (:func:`walker_sim.sweep.execute.run_cases`), so a set is resumable, runs on local processes or
 Dask, and writes ``results.csv`` and ``cases/<id>.yaml`` as a sweep does.
+
+Near a fall a walk's outcome is not monotone in the force, so a save or a loss may be an
+accident of the force drawn. :meth:`HeldOutPush.scaled` (the CLI's ``--force-scale``) runs the
+same push at nearby forces, and :func:`compare_scales` says which saves and losses hold at all.
 """
 
 from __future__ import annotations
@@ -426,6 +430,15 @@ class ScaleComparison:
     stepping_up_at_more_scales: tuple[str, ...]
     """Pushes whose stepping walk stays up at more of the scales than its fixed-foothold walk."""
     stepping_up_at_fewer_scales: tuple[str, ...]
+    outcomes: Mapping[str, tuple[str, str]]
+    """Per push, a letter per scale for the fixed-foothold and the stepping walk: ``A`` up and
+    arrived, ``u`` up, ``F`` fell (e.g. ``("AAAAA", "AAAuF")``)."""
+
+
+def _outcome_letter(row: Mapping[str, str]) -> str:
+    if row["fell"] != "false":
+        return "F"
+    return "A" if row["arrived"] == "true" else "u"
 
 
 def compare_scales(
@@ -439,17 +452,21 @@ def compare_scales(
         by_drawn.setdefault(push.drawn_name, {})[push.force_scale] = push
     complete = 0
     saved, lost, more, fewer = [], [], [], []
+    outcomes: dict[str, tuple[str, str]] = {}
     for drawn, at_scale in by_drawn.items():
         ups: dict[str, list[bool]] = {mode: [] for mode in MODES}
+        letters: dict[str, str] = {mode: "" for mode in MODES}
         for scale in scales:
             for mode in MODES:
                 at = at_scale.get(scale)
                 row = by_id.get(f"{at.name}_{mode}") if at is not None else None
                 if row is not None:
                     ups[mode].append(row["fell"] == "false")
+                    letters[mode] += _outcome_letter(row)
         ankle, stepping = ups["ankle"], ups["stepping"]
         if len(ankle) == len(stepping) == len(scales):
             complete += 1
+            outcomes[drawn] = (letters["ankle"], letters["stepping"])
             if all(s and not a for a, s in zip(ankle, stepping, strict=True)):
                 saved.append(drawn)
             if all(a and not s for a, s in zip(ankle, stepping, strict=True)):
@@ -465,6 +482,7 @@ def compare_scales(
         lost_at_every_scale=tuple(lost),
         stepping_up_at_more_scales=tuple(more),
         stepping_up_at_fewer_scales=tuple(fewer),
+        outcomes=outcomes,
     )
 
 
@@ -503,7 +521,11 @@ def _scales_section(pushes: Sequence[HeldOutPush], rows: Sequence[Mapping[str, s
         ("Stepping up at fewer scales than fixed footholds", c.stepping_up_at_fewer_scales),
     ):
         if names:
-            lines += ["", f"{title}:", "", *(f"- {name}" for name in names)]
+            lines += ["", f"{title} (at {listed}; A up and arrived, u up, F fell):", ""]
+            lines += [
+                f"- {name}: fixed footholds {c.outcomes[name][0]}, stepping {c.outcomes[name][1]}"
+                for name in names
+            ]
     return lines
 
 

@@ -390,6 +390,15 @@ def tally(
     )
 
 
+def _tally_row(label: str, t: SetTally) -> str:
+    """A table row: pushes with both results, walks up (of them, arrive), saves, losses."""
+    return (
+        f"| {label} | {t.pushes - len(t.incomplete)} | "
+        f"{t.ankle_up} ({t.ankle_arrived}) | {t.stepping_up} ({t.stepping_arrived}) | "
+        f"{len(t.saved)} | {len(t.lost)} |"
+    )
+
+
 def _breakdown_table(pushes: Sequence[HeldOutPush], rows: Sequence[Mapping[str, str]]) -> list[str]:
     """All seeds together, by law, by ground and by the push's direction in the walk (the
     classes that were drawn)."""
@@ -407,12 +416,7 @@ def _breakdown_table(pushes: Sequence[HeldOutPush], rows: Sequence[Mapping[str, 
     for label, mine in groups:
         if not mine:
             continue
-        t = tally(mine, rows)
-        lines.append(
-            f"| {label} | {t.pushes - len(t.incomplete)} | "
-            f"{t.ankle_up} ({t.ankle_arrived}) | {t.stepping_up} ({t.stepping_arrived}) | "
-            f"{len(t.saved)} | {len(t.lost)} |"
-        )
+        lines.append(_tally_row(label, tally(mine, rows)))
     return lines
 
 
@@ -454,19 +458,18 @@ def compare_scales(
     saved, lost, more, fewer = [], [], [], []
     outcomes: dict[str, tuple[str, str]] = {}
     for drawn, at_scale in by_drawn.items():
-        ups: dict[str, list[bool]] = {mode: [] for mode in MODES}
-        letters: dict[str, str] = {mode: "" for mode in MODES}
+        letters = {mode: "" for mode in MODES}
         for scale in scales:
             for mode in MODES:
                 at = at_scale.get(scale)
                 row = by_id.get(f"{at.name}_{mode}") if at is not None else None
                 if row is not None:
-                    ups[mode].append(row["fell"] == "false")
                     letters[mode] += _outcome_letter(row)
-        ankle, stepping = ups["ankle"], ups["stepping"]
-        if len(ankle) == len(stepping) == len(scales):
+        if len(letters["ankle"]) == len(letters["stepping"]) == len(scales):
             complete += 1
             outcomes[drawn] = (letters["ankle"], letters["stepping"])
+            ankle = [letter != "F" for letter in letters["ankle"]]
+            stepping = [letter != "F" for letter in letters["stepping"]]
             if all(s and not a for a, s in zip(ankle, stepping, strict=True)):
                 saved.append(drawn)
             if all(a and not s for a, s in zip(ankle, stepping, strict=True)):
@@ -491,7 +494,7 @@ def _scale_label(scale: float) -> str:
 
 
 def _scales_section(pushes: Sequence[HeldOutPush], rows: Sequence[Mapping[str, str]]) -> list[str]:
-    scales = sorted({p.force_scale for p in pushes})
+    c = compare_scales(pushes, rows)
     lines = [
         "",
         "By force scale (every drawn push at each scale):",
@@ -500,13 +503,10 @@ def _scales_section(pushes: Sequence[HeldOutPush], rows: Sequence[Mapping[str, s
         "| saved | lost |",
         "|---|---|---|---|---|---|",
     ]
-    for scale in scales:
-        t = tally([p for p in pushes if p.force_scale == scale], rows)
+    for scale in c.scales:
         lines.append(
-            f"| {scale:g} | {t.pushes - len(t.incomplete)} | {t.ankle_up} ({t.ankle_arrived}) | "
-            f"{t.stepping_up} ({t.stepping_arrived}) | {len(t.saved)} | {len(t.lost)} |"
+            _tally_row(f"{scale:g}", tally([p for p in pushes if p.force_scale == scale], rows))
         )
-    c = compare_scales(pushes, rows)
     listed = ", ".join(f"{s:g}" for s in c.scales)
     lines += [
         "",
@@ -554,12 +554,7 @@ def _main_tables(pushes: Sequence[HeldOutPush], rows: Sequence[Mapping[str, str]
         "| seed | pushes | fixed footholds: up (arrive) | stepping: up (arrive) | saved | lost |",
         "|---|---|---|---|---|---|",
     ]
-    for t in tallies:
-        lines.append(
-            f"| {'all' if t.seed is None else t.seed} | {t.pushes - len(t.incomplete)} | "
-            f"{t.ankle_up} ({t.ankle_arrived}) | {t.stepping_up} ({t.stepping_arrived}) | "
-            f"{len(t.saved)} | {len(t.lost)} |"
-        )
+    lines += [_tally_row("all" if t.seed is None else str(t.seed), t) for t in tallies]
     lines += ["", *_breakdown_table(pushes, rows)]
     everything = tallies[-1]
     by_name = {p.name: p for p in pushes}

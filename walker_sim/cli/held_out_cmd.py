@@ -90,7 +90,7 @@ def register(app: typer.Typer) -> None:
                 raise typer.Exit(EXIT_INPUT)
         try:
             drawn = [p for s in seed for p in draw_pushes(s, count)]
-            pushes = [p if f == 1.0 else p.scaled(f) for f in scales for p in drawn]
+            pushes = [p.scaled(f) for f in scales for p in drawn]  # at 1: the drawn push
             options = parse_stepping_options(stepping or [])
             controller_options = parse_controller_options(controller or [])
         except InputError as exc:

@@ -18,6 +18,7 @@ from walker_sim.analysis.held_out import (
     held_out_cases,
     parse_controller_options,
     parse_stepping_options,
+    select_pushes,
     summary_markdown,
     tally,
 )
@@ -269,6 +270,10 @@ def test_cli_runs_a_set_and_resumes(tmp_path: Path) -> None:
     assert scaled.exit_code == 0 and "4 cases: 2 run, 2 reused" in scaled.output
     assert "| 0.9 | 1 |" in scaled.output and "| 1 | 1 |" in scaled.output
     assert (out / "cases" / "2037_h00_ecpt_lawn_x0.9_stepping.yaml").exists()
+    # A chosen push of a longer set is the same walk: reused, and the summary covers it alone.
+    chosen = CliRunner().invoke(app, [*args[:3], "--count", "5", "--push", "2037_h00", *args[5:]])
+    assert chosen.exit_code == 0 and "2 cases: 0 run, 2 reused" in chosen.output
+    assert "| 2037 | 1 | 1 (1) | 1 (1) | 0 | 0 |" in chosen.output
 
 
 @pytest.mark.parametrize(
@@ -381,3 +386,33 @@ def test_cli_refuses_a_repeated_force_scale_before_running(tmp_path: Path) -> No
     result = CliRunner().invoke(app, args)
     assert result.exit_code == 2 and "a force scale is a number > 0, got 0.0" in result.output
     assert not (tmp_path / "results.csv").exists()
+
+
+def test_chosen_pushes_are_picked_by_seed_and_index_in_the_sets_order() -> None:
+    drawn = draw_pushes(2037, 3) + draw_pushes(2038, 3)
+    picked = select_pushes(drawn, ["2038_h01", "2037_h2"])
+    assert [(p.seed, p.index) for p in picked] == [(2037, 2), (2038, 1)]
+    assert select_pushes(drawn, [drawn[1].drawn_name]) == [drawn[1]]
+
+
+def test_bad_push_ids_are_refused() -> None:
+    drawn = draw_pushes(2037, 3) + draw_pushes(2038, 3)
+    right = drawn[0].drawn_name
+    wrong = right.replace("rigid", "LAWN").replace("lawn", "rigid").replace("LAWN", "lawn")
+    for ids, message in (
+        (["2037-h01"], "--push '2037-h01': expected SEED_hNN, e.g. 2080_h13"),
+        (["2037_h01", "2037_h1"], "--push '2037_h1' names push 1 of seed 2037 again"),
+        (["2039_h00"], "seed 2039 is not among --seed [2037, 2038]"),
+        (["2037_h03"], "the set of seed 2037 has pushes h00-h02 (--count 3)"),
+        ([wrong], f"push 0 of seed 2037 is {right}"),
+    ):
+        with pytest.raises(InputError, match=re.escape(message)):
+            select_pushes(drawn, ids)
+
+
+def test_cli_refuses_a_push_beyond_its_set_before_running(tmp_path: Path) -> None:
+    args = ["held-out", "--seed", "5", "--count", "3", "--push", "5_h03", "--out", str(tmp_path)]
+    result = CliRunner().invoke(app, args)
+    assert result.exit_code == 2, result.output
+    assert "the set of seed 5 has pushes h00-h02 (--count 3)" in result.output
+    assert not (tmp_path / "results.csv").exists() and not (tmp_path / "cases").exists()

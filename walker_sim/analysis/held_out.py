@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -186,6 +187,42 @@ def draw_pushes(seed: int, count: int = 40) -> list[HeldOutPush]:
         )
         pushes.append(HeldOutPush(seed, index, law, ground, force_xy_n, duration_s, step, phase))
     return pushes
+
+
+_PUSH_ID = re.compile(r"(\d+)_h(\d+)(_[a-z]+_[a-z]+)?")
+
+
+def select_pushes(pushes: Sequence[HeldOutPush], ids: Sequence[str]) -> list[HeldOutPush]:
+    """The pushes of `pushes` (drawn sets) named in `ids`, in the sets' order: each id is
+    ``SEED_hNN`` (e.g. ``2080_h13``) or a drawn name (``2080_h13_cpt_rigid``). Raises InputError
+    naming an id that is malformed, repeated, of a seed not drawn, or beyond its set's count."""
+    by_key = {(p.seed, p.index): p for p in pushes}
+    seeds = sorted({p.seed for p in pushes})
+    wanted: set[tuple[int, int]] = set()
+    for item in ids:
+        match = _PUSH_ID.fullmatch(item)
+        if match is None:
+            raise InputError(
+                f"--push {item!r}: expected SEED_hNN, e.g. 2080_h13 (push 13 of seed 2080)"
+            )
+        key = (int(match.group(1)), int(match.group(2)))
+        if key in wanted:
+            raise InputError(f"--push {item!r} names push {key[1]} of seed {key[0]} again")
+        if key[0] not in seeds:
+            raise InputError(f"--push {item!r}: seed {key[0]} is not among --seed {seeds}")
+        push = by_key.get(key)
+        if push is None:
+            count = sum(1 for p in pushes if p.seed == key[0])
+            raise InputError(
+                f"--push {item!r}: the set of seed {key[0]} has pushes h00-h{count - 1:02d} "
+                f"(--count {count})"
+            )
+        if match.group(3) is not None and item != push.drawn_name:
+            raise InputError(
+                f"--push {item!r}: push {key[1]} of seed {key[0]} is {push.drawn_name}"
+            )
+        wanted.add(key)
+    return [p for p in pushes if (p.seed, p.index) in wanted]
 
 
 def _parse_options(

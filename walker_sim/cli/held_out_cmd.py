@@ -64,6 +64,14 @@ def register(app: typer.Typer) -> None:
                 "table per scale and the saves and losses that hold at every scale.",
             ),
         ] = None,
+        push: Annotated[
+            list[str] | None,
+            typer.Option(
+                metavar="SEED_hNN",
+                help="Run only this push of the sets (repeat; e.g. 2080_h13, push 13 of seed "
+                "2080, which must be among --seed). The summary covers the chosen pushes.",
+            ),
+        ] = None,
         workers: WorkersOption = None,
         dask: DaskOption = None,
     ) -> None:
@@ -78,6 +86,7 @@ def register(app: typer.Typer) -> None:
             held_out_cases,
             parse_controller_options,
             parse_stepping_options,
+            select_pushes,
             summary_markdown,
         )
         from walker_sim.sweep.execute import run_cases
@@ -90,6 +99,8 @@ def register(app: typer.Typer) -> None:
                 raise typer.Exit(EXIT_INPUT)
         try:
             drawn = [p for s in seed for p in draw_pushes(s, count)]
+            if push:
+                drawn = select_pushes(drawn, push)
             pushes = [p.scaled(f) for f in scales for p in drawn]  # at 1: the drawn push
             options = parse_stepping_options(stepping or [])
             controller_options = parse_controller_options(controller or [])

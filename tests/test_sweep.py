@@ -803,14 +803,17 @@ def test_shipped_sweep_specs_load_and_expand(path: Path) -> None:
         case.scenario()  # each case document is a valid scenario
 
 
-def test_lateral_sides_spec_pushes_each_step_toward_both_feet() -> None:
-    """sweeps/walker_lateral_sides.yaml says +y is toward the stance foot in steps 2 and 4 and
-    toward the swinging foot in steps 3 and 5: check it against the base walk's plan."""
+@pytest.mark.parametrize(
+    ("name", "count"), [("walker_lateral_sides.yaml", 192), ("walker_lateral_phases.yaml", 512)]
+)
+def test_lateral_sides_spec_pushes_each_step_toward_both_feet(name: str, count: int) -> None:
+    """sweeps/walker_lateral_sides.yaml (and _phases) says +y is toward the stance foot in steps 2
+    and 4 and toward the swinging foot in steps 3 and 5: check it against the base walk's plan."""
     from walker_sim.core.footsteps import default_footholds
     from walker_sim.scenario_convert import gait_params
 
-    cases = expand_cases(load_sweep_spec(ROOT / "sweeps" / "walker_lateral_sides.yaml"))
-    assert len(cases) == 192
+    cases = expand_cases(load_sweep_spec(ROOT / "sweeps" / name))
+    assert len(cases) == count
     gait = gait_params(cases[0].scenario().gait, 0.2, 0.1)  # the sole size plays no part here
     footholds = default_footholds(gait)
     sides: dict[tuple[str, int, float], set[str]] = {}
@@ -823,7 +826,7 @@ def test_lateral_sides_spec_pushes_each_step_toward_both_feet() -> None:
         swing_side = footholds[step - 1].side  # step i swings the foot from footholds[i - 1]
         toward_left = push.force_n[1] > 0.0
         toward = "swing" if toward_left == (swing_side == "left") else "stance"
-        sides.setdefault((case.controller, step, phase), set()).add(toward)
+        sides.setdefault((case.controller, case.ground, step, phase), set()).add(toward)
         expected_swing_side = "right" if step % 2 == 0 else "left"
         assert swing_side == expected_swing_side, (step, swing_side)
     assert all(found == {"swing", "stance"} for found in sides.values())

@@ -816,7 +816,7 @@ def test_lateral_sides_spec_pushes_each_step_toward_both_feet(name: str, count: 
     assert len(cases) == count
     gait = gait_params(cases[0].scenario().gait, 0.2, 0.1)  # the sole size plays no part here
     footholds = default_footholds(gait)
-    sides: dict[tuple[str, int, float], set[str]] = {}
+    sides: dict[tuple[str, str, int, float], set[str]] = {}
     for case in cases:
         (push,) = case.scenario().pushes
         assert push.force_n[0] == pytest.approx(0.0, abs=1e-9)

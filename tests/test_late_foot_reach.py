@@ -79,3 +79,35 @@ def test_the_reach_setting_reaches_the_adjuster_and_is_off_by_default() -> None:
     )
     with pytest.raises(ValueError, match="late_foot_reach_m_s"):
         StepAdjustmentConfig(enabled=True, late_foot_reach_m_s=0.0)
+
+
+def test_a_late_foot_reaches_only_while_the_robot_falls_away_from_it_when_so_set() -> None:
+    params = LateFootReachParams(speed_m_s=0.2, only_falling_away=True)
+    away, toward = LateFootReach(params, DT), LateFootReach(params, DT)
+    for reach, falling_away in ((away, True), (toward, False)):
+        reach.update(1, -1, 0, (False, True))
+        for _ in range(20):  # late by 20 ms; the test is made when its swing ends
+            reach.update(2, 0, -1, UP, falling_away)
+    assert away.depth_m[0] == pytest.approx(0.2 * 20 * DT)
+    assert toward.depth_m == [0.0, 0.0]
+    # Without the setting the side plays no part.
+    plain = LateFootReach(LateFootReachParams(speed_m_s=0.2), DT)
+    plain.update(1, -1, 0, (False, True))
+    for _ in range(20):
+        plain.update(2, 0, -1, UP, False)
+    assert plain.depth_m[0] == pytest.approx(0.2 * 20 * DT)
+
+
+def test_the_falling_away_setting_reaches_the_reach_and_needs_its_speed() -> None:
+    from walker_sim.control.scenario_run import step_adjustment_params
+    from walker_sim.scenario import StepAdjustmentConfig
+
+    assert StepAdjustmentConfig().late_foot_reach_only_falling_away is False
+    config = StepAdjustmentConfig(
+        enabled=True, late_foot_reach_m_s=0.2, late_foot_reach_only_falling_away=True
+    )
+    params = step_adjustment_params(config)
+    assert params is not None
+    assert params.late_foot_reach == LateFootReachParams(speed_m_s=0.2, only_falling_away=True)
+    with pytest.raises(ValueError, match="late_foot_reach_only_falling_away"):
+        StepAdjustmentConfig(enabled=True, late_foot_reach_only_falling_away=True)

@@ -214,6 +214,10 @@ class StepAdjustmentConfig(StrictModel):
     ground."""
     late_foot_reach_max_m: Annotated[float, Field(gt=0.0, le=0.1, allow_inf_nan=False)] = 0.04
     """How far below the ground a late foot's target may go [m] (with `late_foot_reach_m_s`)."""
+    late_foot_reach_only_falling_away: bool = False
+    """With `late_foot_reach_m_s`: reach only for a late foot whose measured CP, when its swing
+    ends, lies beyond the other sole's centre on the side away from it (the robot falls over its
+    stance foot; false: every late foot reaches)."""
     swing_lift_gain: Annotated[float, Field(gt=0.0, le=20.0, allow_inf_nan=False)] | None = None
     """A swing foot whose estimated lowest sole corner is below its reference height (above the
     stance sole's lowest corner) has its IK target raised by this gain times the shortfall, at
@@ -243,6 +247,11 @@ class StepAdjustmentConfig(StrictModel):
         for limit, switch, what in (
             ("late_foot_reach_max_m", "late_foot_reach_m_s", "the reach is off without its speed"),
             ("swing_lift_max_m", "swing_lift_gain", "the lift is off without its gain"),
+            (
+                "late_foot_reach_only_falling_away",
+                "late_foot_reach_m_s",
+                "the reach is off without its speed",
+            ),
         ):
             # A limit at its default is no error: sweep cases write out their whole block.
             value = getattr(self, limit)

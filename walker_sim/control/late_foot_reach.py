@@ -25,6 +25,10 @@ class LateFootReachParams:
     speed_m_s: float = 0.2
     max_depth_m: float = 0.04
     release_s: float = 0.2
+    # Reach only for a landing whose measured CP, when its swing ends, lies beyond the other
+    # sole's centre on the side away from the landing foot (the robot falls over its stance foot,
+    # away from the late foot); other late feet are left as without the reach.
+    only_falling_away: bool = False
 
     def __post_init__(self) -> None:
         for name in ("speed_m_s", "max_depth_m", "release_s"):
@@ -52,12 +56,19 @@ class LateFootReach:
         self._segment = -1
 
     def update(
-        self, segment_index: int, landing_foot: int, swing_foot: int, down: tuple[bool, bool]
+        self,
+        segment_index: int,
+        landing_foot: int,
+        swing_foot: int,
+        down: tuple[bool, bool],
+        falling_away: bool = True,
     ) -> None:
         """One control tick. ``landing_foot``: the foot whose swing has just ended and which now
         stands on the segment's new foothold (-1 if none: single support, initial stand);
         ``swing_foot``: the foot in the air (-1 if none); ``down``: whether each foot is on the
-        ground (the step adjuster's contact test)."""
+        ground (the step adjuster's contact test); ``falling_away``: whether the measured CP lies
+        beyond the other sole's centre, away from ``landing_foot`` (used with
+        ``only_falling_away``)."""
         new_segment = segment_index != self._segment
         self._segment = segment_index
         for foot in range(2):
@@ -68,7 +79,10 @@ class LateFootReach:
             state = self._state[foot]
             if foot == landing_foot and new_segment:
                 # Its swing has just ended: late if it is not down yet.
-                state = _IDLE if down[foot] else _REACHING
+                late = not down[foot]
+                if self.params.only_falling_away and not falling_away:
+                    late = False
+                state = _REACHING if late else _IDLE
             if state == _REACHING:
                 if down[foot]:
                     state = _RELEASING

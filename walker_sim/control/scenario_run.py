@@ -166,7 +166,11 @@ def step_adjustment_params(
         swing_descent_s=config.swing_descent_s,
         contact_height_m=config.contact_height_m,
         late_foot_reach=(
-            LateFootReachParams(config.late_foot_reach_m_s, config.late_foot_reach_max_m)
+            LateFootReachParams(
+                config.late_foot_reach_m_s,
+                config.late_foot_reach_max_m,
+                only_falling_away=config.late_foot_reach_only_falling_away,
+            )
             if config.late_foot_reach_m_s is not None
             else None
         ),

@@ -481,7 +481,15 @@ class WalkingController:
             adjuster.is_down(float(forces[0]), left_above_right),
             adjuster.is_down(float(forces[1]), -left_above_right),
         )
-        reach.update(sample.segment_index, landing, sample.swing_foot, down)
+        falling_away = True
+        if landing >= 0 and reach.params.only_falling_away:
+            other = 1 - landing
+            lateral_axis = est.sole_rotation[other][0:2, 1]  # the other sole's y axis, in xy
+            offset_m = float(lateral_axis @ (est.cp_xy_m - est.sole_position_m[other][0:2]))
+            # Beyond the other sole's centre, away from the landing foot: the left foot (0) lies
+            # on the +y side of the right sole, the right foot on the -y side of the left sole.
+            falling_away = offset_m < 0.0 if landing == 0 else offset_m > 0.0
+        reach.update(sample.segment_index, landing, sample.swing_foot, down, falling_away)
 
     def _sole_height_m(self, adjuster: StepAdjuster, est: StateEstimate, foot: int) -> float:
         """Estimated height [m] of the lowest corner of `foot`'s sole above the lowest corner of

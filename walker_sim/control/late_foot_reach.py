@@ -78,11 +78,10 @@ class LateFootReach:
                 continue
             state = self._state[foot]
             if foot == landing_foot and new_segment:
-                # Its swing has just ended: late if it is not down yet.
-                late = not down[foot]
-                if self.params.only_falling_away and not falling_away:
-                    late = False
-                state = _REACHING if late else _IDLE
+                # Its swing has just ended: late if it is not down yet (and, with
+                # only_falling_away, it reaches only while the robot falls away from it).
+                gated_out = self.params.only_falling_away and not falling_away
+                state = _IDLE if down[foot] or gated_out else _REACHING
             if state == _REACHING:
                 if down[foot]:
                     state = _RELEASING
